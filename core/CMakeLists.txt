@@ -1,0 +1,35 @@
+# configs/*.json are compiled in, so the default job runs from the binary alone
+set(AUV_EMBEDDED_CONFIGS
+    scenarios/table1.json
+    scenarios/table2.json
+    vehicles/paper.json
+    gains/los_pid.default.json)
+set(_embedded_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_configs.cpp")
+set(_abs_configs)
+foreach(f IN LISTS AUV_EMBEDDED_CONFIGS)
+  list(APPEND _abs_configs "${PROJECT_SOURCE_DIR}/configs/${f}")
+endforeach()
+string(REPLACE ";" "|" _files_arg "${AUV_EMBEDDED_CONFIGS}")
+add_custom_command(
+  OUTPUT "${_embedded_cpp}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_embedded_cpp} -DROOT=${PROJECT_SOURCE_DIR}/configs
+          "-DFILES=${_files_arg}" -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_configs.cmake
+  DEPENDS ${_abs_configs} ${CMAKE_CURRENT_SOURCE_DIR}/embed_configs.cmake
+  COMMENT "Embedding configs/ into auv_core"
+  VERBATIM)
+
+add_library(auv_core
+    src/config_io.cpp
+    src/controller.cpp
+    src/current.cpp
+    src/fields.cpp
+    src/file_io.cpp
+    src/los_pid.cpp
+    src/metrics.cpp
+    src/simulator.cpp
+    src/trajectory.cpp
+    src/vehicle_model.cpp
+    "${_embedded_cpp}")
+add_library(auv::core ALIAS auv_core)
+target_include_directories(auv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(auv_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json auv_warnings)

@@ -1,0 +1,58 @@
+#pragma once
+/// @file controller.hpp
+/// The interface every trajectory-tracking controller implements.
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "auv/state.hpp"
+#include "auv/trajectory.hpp"
+
+namespace auv {
+
+/// What a controller may measure (SPEC D): position, attitude, ground velocity, the water-relative
+/// surge speed and the body rates. Sway, heave and the current are not measured.
+struct Measurement {
+  Eigen::Vector3d eta1{Eigen::Vector3d::Zero()};      // m, NED position
+  double theta{0.0};                                  // rad, pitch (nose-up positive)
+  double psi{0.0};                                    // rad, yaw
+  Eigen::Vector3d eta1_dot{Eigen::Vector3d::Zero()};  // m/s, NED ground velocity
+  double u{0.0};                                      // m/s, water-relative surge speed
+  double q{0.0};                                      // rad/s, pitch rate
+  double r{0.0};                                      // rad/s, yaw rate
+};
+
+/// Builds the measurement from the true state and its derivative (noise-free sensors).
+Measurement Measure(const State& x, const State& xdot);
+
+/// A discrete-time controller running at a fixed period with a zero-order hold on its output.
+/// Compute() is called once per control period, at t = 0, period, 2 period, ...; it may update
+/// internal state (envelopes, integrators, estimates) and must not allocate. Internal signals
+/// are exposed for logging through signal_names() / GetSignals().
+class Controller {
+ public:
+  explicit Controller(double period) : period_(period) {}
+  virtual ~Controller() = default;
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+
+  /// Short identifier, e.g. "los_pid".
+  virtual std::string name() const = 0;
+  /// Returns the controller to its freshly constructed state (the next Compute is a first call).
+  virtual void Reset() = 0;
+  /// CAUTION: hot loop. Control input for the period starting at t.
+  virtual void Compute(double t, const Measurement& m, const Reference& ref, Input* tau) = 0;
+  /// Names of the internal signals, in the order GetSignals() writes them (stable per instance).
+  virtual const std::vector<std::string>& signal_names() const;
+  /// Writes signal_names().size() values describing the last Compute() into `out`.
+  virtual void GetSignals(double* out) const;
+
+  double period() const { return period_; }
+
+ private:
+  double period_;
+};
+
+}  // namespace auv

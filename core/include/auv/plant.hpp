@@ -1,0 +1,26 @@
+#pragma once
+/// @file plant.hpp
+/// The simulated plant: vehicle dynamics plus the ocean current, x_dot = f(x, tau) + [c(t, x); 0].
+
+#include "auv/current.hpp"
+#include "auv/vehicle_model.hpp"
+
+namespace auv {
+
+class Plant {
+ public:
+  Plant(const VehicleModel& model, const Current& current) : model_(model), current_(current) {}
+
+  /// CAUTION: hot loop. Time derivative of the state at time t under the held input tau.
+  void CalcDerivatives(double t, const State& x, const Input& tau, State* xdot) const {
+    model_.CalcDerivatives(x, tau, current_.KinematicOffset(t, x), xdot);
+  }
+  const VehicleModel& model() const { return model_; }
+  const Current& current() const { return current_; }
+
+ private:
+  VehicleModel model_;
+  Current current_;
+};
+
+}  // namespace auv

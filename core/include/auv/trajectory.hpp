@@ -1,0 +1,122 @@
+#pragma once
+/// @file trajectory.hpp
+/// Time-parameterised C^2 reference trajectories built from blended segments (SPEC 7.3).
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "auv/fields.hpp"
+
+namespace auv {
+
+/// Desired position eta_1d (m, NED), velocity and acceleration at one time.
+struct Reference {
+  Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d acceleration{Eigen::Vector3d::Zero()};
+};
+
+/// One segment: constant horizontal curvature and constant vertical rate at constant total speed U.
+///  - straight: curvature 0 (vertical_rate may be non-zero: a climbing or diving line);
+///  - turn: curvature +-1/radius, duration = |angle| / (U_h / radius) when `angle_deg` is given;
+///  - helix: a turn with a non-zero vertical rate.
+/// `blend` seconds at the start of the segment move curvature and vertical rate from the previous
+/// segment's values with the smootherstep S(x) = 6x^5 - 15x^4 + 10x^3, which keeps eta_1d C^2.
+/// With symmetric blends and a constant vertical rate, a turn of `angle_deg` turns by exactly that angle.
+struct TrajectorySegment {
+  enum class Type { kStraight, kTurn, kHelix };
+  static constexpr std::array<const char*, 3> kTypeNames{"straight", "turn", "helix"};
+  enum class Direction { kRight, kLeft };
+  static constexpr std::array<const char*, 2> kDirectionNames{"right", "left"};
+
+  Type type{Type::kStraight};
+  Direction direction{Direction::kRight};  // right: psi increases (clockwise seen from above)
+  double duration{0.0};       // s, including the blend; for turns 0 means "from angle_deg"
+  double radius{50.0};        // m, turn radius (turn, helix)
+  double angle_deg{0.0};      // deg, heading change of a turn (used when duration is 0)
+  double vertical_rate{0.0};  // m/s, z_dot (positive = descending)
+  double blend{0.0};          // s, C^2 transition from the previous segment (ignored for the first)
+
+  /// Signed horizontal curvature (1/m): + for right turns.
+  double curvature() const;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v.Choice("type", &type, kTypeNames, "straight | turn | helix");
+    v.Choice("direction", &direction, kDirectionNames, "right (psi increasing) | left");
+    v.Field("duration", &duration, NonNegative(), "s", "segment length in time, including its blend");
+    v.Field("radius", &radius, Positive(), "m", "turn radius (turn, helix)");
+    v.Field("angle_deg", &angle_deg, NonNegative(), "deg", "turn angle; sets the duration when duration is 0");
+    v.Field("vertical_rate", &vertical_rate, AnyFinite(), "m/s", "z_dot, positive descending (|.| < speed)");
+    v.Field("blend", &blend, NonNegative(), "s", "smootherstep transition at the segment start");
+  }
+};
+
+struct TrajectoryParams {
+  double speed{1.5};                      // m/s, total path speed U = |eta_1d_dot|
+  Eigen::Vector3d start{0.0, 0.0, 5.0};   // m, eta_1d(0)
+  double heading_deg{0.0};                // deg, initial path heading
+  std::vector<TrajectorySegment> segments;
+
+  /// The paper trajectory (SPEC 7.3): right helix R = 50 m descending at 0.1 m/s for 900 s,
+  /// C^2 blend over 900-1000 s, level straight line to 2200 s.
+  static TrajectoryParams Paper();
+
+  void Validate() const;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v.Field("speed", &speed, Positive(), "m/s", "total path speed U");
+    v.Field("start", &start, AnyFinite(), "m", "eta_1d(0), NED");
+    v.Field("heading_deg", &heading_deg, AnyFinite(), "deg", "initial path heading");
+  }
+};
+
+/// Reference trajectory. Steady parts are evaluated in closed form; blends are integrated once at
+/// construction (RK4, 1 ms) to nodes every 10 ms and refined by one RK4 step at query time, so
+/// positions are accurate to about 1e-10 m. Velocity and acceleration are exact given the heading.
+class Trajectory {
+ public:
+  explicit Trajectory(const TrajectoryParams& params);
+
+  /// CAUTION: hot loop. eta_1d, its first and second derivative at time t (s). Beyond the last
+  /// segment the last segment continues; before t = 0 the first one is extended backwards.
+  void Evaluate(double t, Reference* ref) const;
+
+  /// Path heading psi_ref(t) (rad, unwrapped).
+  double Heading(double t) const;
+  /// End time of the last segment (s).
+  double end_time() const { return end_time_; }
+  const TrajectoryParams& params() const { return params_; }
+
+ private:
+  struct Phase {
+    double t0, t1;            // s, interval
+    bool blend;               // true: rates move from (k0, v0) to (k1, v1) with smootherstep
+    double k0, k1, vz0, vz1;  // curvature (1/m) and vertical rate (m/s) at both ends
+    Eigen::Vector3d p0;       // m, position at t0
+    double psi0;              // rad, heading at t0
+    std::vector<std::array<double, 3>> nodes;  // blends: (x, y, psi) every kNodeStep from t0
+  };
+  struct Rates {
+    double kappa, vz, vz_dot, kappa_dot;
+  };
+
+  Rates RatesAt(const Phase& ph, double t) const;
+  void Integrate(const Phase& ph, double t_from, const std::array<double, 3>& s_from, double t_to,
+                 std::array<double, 3>* s_to) const;
+  double BlendZ(const Phase& ph, double t) const;
+  const Phase& PhaseAt(double t) const;
+  void PositionHeading(const Phase& ph, double t, Eigen::Vector3d* p, double* psi) const;
+
+  static constexpr double kNodeStep = 0.01;
+
+  TrajectoryParams params_;
+  std::vector<Phase> phases_;
+  double end_time_{0.0};
+};
+
+}  // namespace auv

@@ -1,0 +1,51 @@
+#pragma once
+/// @file vehicle_model.hpp
+/// Continuous-time 5-DOF dynamics of the underactuated AUV (SPEC 1.2, 1.3).
+
+#include <Eigen/Core>
+
+#include "auv/state.hpp"
+#include "auv/vehicle_params.hpp"
+
+namespace auv {
+
+/// x_dot = f(x, tau) + [c_ned; 0], with, in water-relative body velocities (SPEC 1.3, boxed):
+/// @f[
+/// \begin{aligned}
+/// m_{11}\dot u &= m_{22} v r - m_{33} w q - X_u u - X_{uu}|u|u + \tau_1\\ %
+/// m_{22}\dot v &= -m_{11} u r - Y_v v - Y_{vv}|v|v\\ %
+/// m_{33}\dot w &= m_{11} u q - Z_w w - Z_{ww}|w|w + (W-B)\cos\theta\\ %
+/// m_{55}\dot q &= (m_{33}-m_{11}) u w - M_q q - M_{qq}|q|q - (z_G W - z_B B)\sin\theta + \tau_2\\ %
+/// m_{66}\dot r &= -(m_{22}-m_{11}) u v - N_r r - N_{rr}|r|r + \tau_3
+/// \end{aligned}
+/// @f]
+/// and kinematics eta_1_dot = R(theta, psi) [u, v, w] + c_ned, theta_dot = q, psi_dot = r / cos(theta).
+/// `c_ned` is the NED velocity the ocean current adds to the ground velocity (see current.hpp).
+/// The model holds no time, current, controller or integrator; it never allocates.
+class VehicleModel {
+ public:
+  /// Validates `params` (throws ConfigError).
+  explicit VehicleModel(const VehicleParams& params);
+
+  const VehicleParams& params() const { return params_; }
+
+  /// Pitch-Munk sign convention: +1 is Kirchhoff's +(m33 - m11) u w (default, SPEC 1.3);
+  /// -1 is the (m11 - m33) u w of a public MATLAB implementation (SPEC 9 #27).
+  void set_pitch_munk_sign(double s) { pitch_munk_sign_ = s; }
+
+  /// CAUTION: hot loop. Writes f(x, tau) + [c_ned; 0] into `xdot`. At |theta| = 90 deg the yaw
+  /// kinematics are singular (psi_dot = r / cos(theta)); the simulator stops before that.
+  void CalcDerivatives(const State& x,
+                       const Input& tau,
+                       const Eigen::Vector3d& c_ned,
+                       State* xdot) const;
+
+  /// Kinetic energy 0.5 nu^T M nu of the water-relative motion (J).
+  double KineticEnergy(const State& x) const;
+
+ private:
+  VehicleParams params_;
+  double pitch_munk_sign_{1.0};
+};
+
+}  // namespace auv

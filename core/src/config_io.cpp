@@ -1,0 +1,531 @@
+#include "auv/config_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "auv/los_pid.hpp"
+#include "embedded_configs.hpp"
+
+namespace auv {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+constexpr const char* kEmbeddedPrefix = "embedded:configs/";
+
+// ---------------------------------------------------------------- sources: disk or embedded
+
+struct Source {
+  std::string display;   // shown in messages
+  std::string base_dir;  // folder for relative references (embedded ones keep the prefix)
+  std::string text;
+};
+
+const char* FindEmbedded(const std::string& rel) {
+  for (std::size_t i = 0; i < internal::kEmbeddedConfigCount; ++i) {
+    if (rel == internal::kEmbeddedConfigs[i].path) return internal::kEmbeddedConfigs[i].content;
+  }
+  return nullptr;
+}
+
+bool IsEmbedded(const std::string& p) { return p.rfind(kEmbeddedPrefix, 0) == 0; }
+
+Source ReadDisk(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, "", "", "cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return Source{path, fs::path(path).parent_path().string(), ss.str()};
+}
+
+Source ReadEmbedded(const std::string& rel_in) {
+  const std::string rel = fs::path(rel_in).lexically_normal().generic_string();
+  const char* text = FindEmbedded(rel);
+  if (!text) throw ConfigError(kEmbeddedPrefix + rel, "", "", "no such embedded config");
+  return Source{kEmbeddedPrefix + rel, kEmbeddedPrefix + fs::path(rel).parent_path().generic_string(), text};
+}
+
+// resolves `ref` against the folder of the referring file, in the same store
+Source ReadRelative(const std::string& base_dir, const std::string& ref) {
+  if (IsEmbedded(base_dir)) {
+    const std::string dir = base_dir.substr(std::string(kEmbeddedPrefix).size());
+    return ReadEmbedded((fs::path(dir) / ref).generic_string());
+  }
+  const fs::path p = fs::path(ref).is_absolute() ? fs::path(ref) : fs::path(base_dir) / ref;
+  return ReadDisk(p.lexically_normal().string());
+}
+
+json Parse(const Source& src) {
+  try {
+    return json::parse(src.text);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const auto pos = what.find("parse error");
+    throw ConfigError(src.display, "", "", "malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  }
+}
+
+std::string Shown(const json& v) {
+  std::string s = v.dump();
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
+// ---------------------------------------------------------------- strict reader over a field table
+
+class Reader {
+ public:
+  // all_required: every visited field must be present; `required` names further mandatory fields
+  Reader(const json& obj, std::string file, std::string path, bool all_required, std::set<std::string> required = {})
+      : obj_(obj), file_(std::move(file)), path_(std::move(path)), all_required_(all_required),
+        required_(std::move(required)) {
+    if (!obj_.is_object()) throw Error("", Shown(obj_), "must be a JSON object");
+  }
+
+  ConfigError Error(const std::string& name, const std::string& value, const std::string& rule) const {
+    return ConfigError(file_, name.empty() ? path_ : path_ + "/" + name, value, rule);
+  }
+
+  // returns nullptr when absent (after checking requiredness); marks the key as known
+  const json* Take(const char* name) {
+    known_.insert(name);
+    auto it = obj_.find(name);
+    if (it == obj_.end()) {
+      if (all_required_ || required_.count(name)) throw Error(name, "", "required field is missing");
+      return nullptr;
+    }
+    return &*it;
+  }
+
+  void Field(const char* name, double* x, Rule r, const char*, const char*) {
+    const json* v = Take(name);
+    if (v) *x = Number(name, *v, r);
+  }
+  void Field(const char* name, int* x, Rule r, const char*, const char*) {
+    const json* v = Take(name);
+    if (!v) return;
+    if (!v->is_number_integer()) throw Error(name, Shown(*v), "must be an integer");
+    const double d = v->get<double>();
+    if (!r.Admits(d)) throw Error(name, Shown(*v), r.Describe());
+    *x = v->get<int>();
+  }
+  template <int N>
+  void Field(const char* name, Eigen::Matrix<double, N, 1>* x, Rule r, const char*, const char*) {
+    const json* v = Take(name);
+    if (!v) return;
+    if (!v->is_array() || v->size() != static_cast<std::size_t>(N)) {
+      throw Error(name, Shown(*v), "must be an array of " + std::to_string(N) + " numbers");
+    }
+    for (int i = 0; i < N; ++i) (*x)[i] = Number(std::string(name) + "/" + std::to_string(i), (*v)[i], r);
+  }
+  void Flag(const char* name, bool* x, const char*) {
+    const json* v = Take(name);
+    if (!v) return;
+    if (!v->is_boolean()) throw Error(name, Shown(*v), "must be true or false");
+    *x = v->get<bool>();
+  }
+  template <class E, std::size_t N>
+  void Choice(const char* name, E* x, const std::array<const char*, N>& names, const char*) {
+    const json* v = Take(name);
+    if (!v) return;
+    std::string options;
+    for (std::size_t i = 0; i < N; ++i) options += (i ? ", " : "") + std::string("\"") + names[i] + "\"";
+    if (v->is_string()) {
+      for (std::size_t i = 0; i < N; ++i) {
+        if (v->get<std::string>() == names[i]) {
+          *x = static_cast<E>(i);
+          return;
+        }
+      }
+    }
+    throw Error(name, Shown(*v), "must be one of " + options);
+  }
+  std::string String(const char* name, const std::string& fallback) {
+    const json* v = Take(name);
+    if (!v) return fallback;
+    if (!v->is_string()) throw Error(name, Shown(*v), "must be a string");
+    return v->get<std::string>();
+  }
+
+  // every key must have been taken
+  void Finish() const {
+    for (auto it = obj_.begin(); it != obj_.end(); ++it) {
+      if (!known_.count(it.key())) {
+        std::string list;
+        for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
+        throw Error(it.key(), Shown(it.value()), "unknown field (known fields: " + list + ")");
+      }
+    }
+  }
+
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  double Number(const std::string& name, const json& v, const Rule& r) const {
+    if (!v.is_number()) throw Error(name, Shown(v), "must be a number");
+    const double d = v.get<double>();
+    if (!r.Admits(d)) throw Error(name, std::isfinite(d) ? Shown(v) : FormatNumber(d), r.Describe());
+    return d;
+  }
+
+  const json& obj_;
+  std::string file_, path_;
+  bool all_required_;
+  std::set<std::string> required_;
+  std::set<std::string> known_;
+};
+
+// reads the fields of `s` from obj; then runs the struct's Validate() and locates its errors
+template <class S>
+void ReadStruct(const json& obj, const std::string& file, const std::string& path, bool all_required, S* s,
+                std::set<std::string> required = {}) {
+  Reader r(obj, file, path, all_required, std::move(required));
+  s->VisitFields(r);
+  r.Finish();
+  try {
+    s->Validate();
+  } catch (const ConfigError& e) {
+    throw e.Within(file, path);
+  }
+}
+
+// ---------------------------------------------------------------- writer and documentation
+
+class Writer {
+ public:
+  explicit Writer(json* out) : out_(out) {}
+  void Field(const char* name, double* x, Rule, const char*, const char*) { (*out_)[name] = Num(*x); }
+  void Field(const char* name, int* x, Rule, const char*, const char*) { (*out_)[name] = *x; }
+  template <int N>
+  void Field(const char* name, Eigen::Matrix<double, N, 1>* x, Rule, const char*, const char*) {
+    json a = json::array();
+    for (int i = 0; i < N; ++i) a.push_back(Num((*x)[i]));
+    (*out_)[name] = a;
+  }
+  void Flag(const char* name, bool* x, const char*) { (*out_)[name] = *x; }
+  template <class E, std::size_t N>
+  void Choice(const char* name, E* x, const std::array<const char*, N>& names, const char*) {
+    (*out_)[name] = names[static_cast<std::size_t>(*x)];
+  }
+  static json Num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+ private:
+  json* out_;
+};
+
+template <class S>
+json ToJson(S s) {
+  json j = json::object();
+  Writer w(&j);
+  s.VisitFields(w);
+  return j;
+}
+
+class DocWriter {
+ public:
+  explicit DocWriter(std::string* out) : out_(out) {}
+  void Field(const char* name, double* x, Rule r, const char* unit, const char* doc) {
+    Row(name, unit, r.Describe(), FormatNumber(*x), doc);
+  }
+  void Field(const char* name, int* x, Rule r, const char* unit, const char* doc) {
+    Row(name, unit, "integer, " + r.Describe(), std::to_string(*x), doc);
+  }
+  template <int N>
+  void Field(const char* name, Eigen::Matrix<double, N, 1>* x, Rule r, const char* unit, const char* doc) {
+    std::string d = "[";
+    for (int i = 0; i < N; ++i) d += (i ? ", " : "") + FormatNumber((*x)[i]);
+    Row(name, unit, std::to_string(N) + " numbers, each " + r.Describe(), d + "]", doc);
+  }
+  void Flag(const char* name, bool* x, const char* doc) { Row(name, "-", "true or false", *x ? "true" : "false", doc); }
+  template <class E, std::size_t N>
+  void Choice(const char* name, E* x, const std::array<const char*, N>& names, const char* doc) {
+    std::string opts;
+    for (std::size_t i = 0; i < N; ++i) opts += (i ? " \\| " : "") + std::string("`") + names[i] + "`";
+    Row(name, "-", "one of " + opts, std::string("`") + names[static_cast<std::size_t>(*x)] + "`", doc);
+  }
+
+ private:
+  void Row(const std::string& name, const std::string& unit, const std::string& rule, const std::string& def,
+           const std::string& doc) {
+    *out_ += "| `" + name + "` | " + unit + " | " + rule + " | " + def + " | " + doc + " |\n";
+  }
+  std::string* out_;
+};
+
+template <class S>
+std::string DocTable(const std::string& title, const std::string& intro, S s) {
+  std::string out = "### " + title + "\n\n" + intro + "\n\n| field | unit | rule | default | meaning |\n|---|---|---|---|---|\n";
+  DocWriter d(&out);
+  s.VisitFields(d);
+  return out + "\n";
+}
+
+// ---------------------------------------------------------------- scenario parts
+
+VehicleParams ReadVehicleObject(const json& obj, const std::string& file, const std::string& path) {
+  VehicleParams p;
+  Reader r(obj, file, path, true);
+  r.String("name", "");
+  r.String("description", "");
+  p.VisitFields(r);
+  r.Finish();
+  try {
+    p.Validate();
+  } catch (const ConfigError& e) {
+    throw e.Within(file, path);
+  }
+  return p;
+}
+
+// a vehicle given inline (object) or as a path to a vehicle file (string)
+VehicleParams ReadVehicleRef(const json& v, const Source& src, const std::string& path) {
+  if (v.is_string()) {
+    const Source ref = ReadRelative(src.base_dir, v.get<std::string>());
+    return ReadVehicleObject(Parse(ref), ref.display, "");
+  }
+  if (v.is_object()) return ReadVehicleObject(v, src.display, path);
+  throw ConfigError(src.display, path, Shown(v), "must be a vehicle object or the path of a vehicle file");
+}
+
+TrajectoryParams ReadTrajectory(const json& obj, const std::string& file, const std::string& path) {
+  TrajectoryParams t = TrajectoryParams::Paper();
+  Reader r(obj, file, path, false);
+  t.VisitFields(r);
+  if (const json* segs = r.Take("segments")) {
+    if (!segs->is_array()) throw r.Error("segments", Shown(*segs), "must be an array of segment objects");
+    t.segments.clear();
+    for (std::size_t i = 0; i < segs->size(); ++i) {
+      TrajectorySegment s;
+      const std::string at = path + "/segments/" + std::to_string(i);
+      Reader sr((*segs)[i], file, at, false, {"type"});
+      s.VisitFields(sr);
+      sr.Finish();
+      t.segments.push_back(s);
+    }
+  }
+  r.Finish();
+  try {
+    t.Validate();
+    Trajectory check(t);  // blends longer than their segment are found here
+  } catch (const ConfigError& e) {
+    throw e.Within(file, path);
+  }
+  return t;
+}
+
+Scenario ParseScenarioSource(const Source& src) {
+  const json j = Parse(src);
+  Scenario sc;
+  sc.source = src.display;
+  Reader r(j, src.display, "", false, {"name", "sim"});
+  sc.name = r.String("name", "");
+  if (sc.name.empty()) throw r.Error("name", "\"\"", "must be a non-empty string");
+  sc.description = r.String("description", "");
+  if (const json* v = r.Take("vehicle")) sc.vehicle = ReadVehicleRef(*v, src, "/vehicle");
+  if (const json* v = r.Take("nominal_model")) {
+    Reader nr(*v, src.display, "/nominal_model", false);
+    if (const json* f = nr.Take("factor")) {
+      if (!f->is_number() || !std::isfinite(f->get<double>()) || !(f->get<double>() > 0)) {
+        throw nr.Error("factor", Shown(*f), "must be finite and > 0");
+      }
+      sc.nominal.factor = f->get<double>();
+    }
+    if (const json* vv = nr.Take("vehicle")) {
+      if (v->contains("factor")) throw nr.Error("vehicle", Shown(*vv), "give either factor or vehicle, not both");
+      sc.nominal.explicit_vehicle = true;
+      sc.nominal.vehicle = ReadVehicleRef(*vv, src, "/nominal_model/vehicle");
+    }
+    nr.Finish();
+  }
+  if (const json* v = r.Take("current")) ReadStruct(*v, src.display, "/current", false, &sc.current);
+  if (const json* v = r.Take("trajectory")) sc.trajectory = ReadTrajectory(*v, src.display, "/trajectory");
+  if (const json* v = r.Take("initial_state")) {
+    Reader ir(*v, src.display, "/initial_state", false);
+    sc.initial.VisitFields(ir);
+    ir.Finish();
+  }
+  if (const json* v = r.Take("sim")) ReadStruct(*v, src.display, "/sim", false, &sc.sim, {"duration"});
+  if (const json* v = r.Take("metrics")) ReadStruct(*v, src.display, "/metrics", false, &sc.metrics);
+  r.Finish();
+  try {
+    sc.Validate();
+  } catch (const ConfigError& e) {
+    throw e.Within(src.display, "");
+  }
+  return sc;
+}
+
+// ---------------------------------------------------------------- controllers
+
+// reads a gains file for controller `name` into `gains` (omitted fields keep their values)
+template <class G>
+std::string ReadGains(const std::string& name, const std::string& path, G* gains) {
+  if (path.empty()) return "defaults";
+  const Source src = IsEmbedded(path) ? ReadEmbedded(path.substr(std::string(kEmbeddedPrefix).size()))
+                     : fs::exists(path) ? ReadDisk(path)
+                                        : ReadEmbedded(path);
+  const json j = Parse(src);
+  Reader r(j, src.display, "", false, {"controller"});
+  const std::string ctrl = r.String("controller", "");
+  if (ctrl != name) {
+    throw r.Error("controller", "\"" + ctrl + "\"", "gains are for controller \"" + ctrl + "\", not \"" + name + "\"");
+  }
+  r.String("description", "");
+  gains->VisitFields(r);
+  r.Finish();
+  try {
+    gains->Validate();
+  } catch (const ConfigError& e) {
+    throw e.Within(src.display, "");
+  }
+  return src.display;
+}
+
+template <class G>
+std::string GainsText(const std::string& name, const G& g) {
+  json j = ToJson(g);
+  j["controller"] = name;
+  return j.dump();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- public API
+
+void Scenario::Validate() const {
+  vehicle.Validate();
+  if (nominal.explicit_vehicle) nominal.vehicle.Validate();
+  current.Validate();
+  trajectory.Validate();
+  sim.Validate();
+  metrics.Validate();
+  for (const auto& [w, key] : {std::pair{metrics.e_l_window, "/metrics/e_l_window"},
+                               std::pair{metrics.e_b_window, "/metrics/e_b_window"}}) {
+    if (w[1] > sim.duration + 1e-9) {
+      throw ConfigError("", key, "[" + FormatNumber(w[0]) + ", " + FormatNumber(w[1]) + "]",
+                        "window must end within the run (sim/duration = " + FormatNumber(sim.duration) + " s)",
+                        "Scenario");
+    }
+  }
+}
+
+Scenario LoadScenario(const std::string& name_or_path) {
+  if (fs::exists(name_or_path)) {
+    if (fs::is_directory(name_or_path)) throw ConfigError(name_or_path, "", "", "is a folder, not a scenario file");
+    return ParseScenarioSource(ReadDisk(name_or_path));
+  }
+  std::string rel = name_or_path;
+  if (IsEmbedded(rel)) rel = rel.substr(std::string(kEmbeddedPrefix).size());
+  if (FindEmbedded(rel)) return ParseScenarioSource(ReadEmbedded(rel));
+  if (FindEmbedded("scenarios/" + rel + ".json")) return ParseScenarioSource(ReadEmbedded("scenarios/" + rel + ".json"));
+  std::string names;
+  for (const auto& n : EmbeddedScenarioNames()) names += (names.empty() ? "" : ", ") + n;
+  throw ConfigError(name_or_path, "", "", "no such file, and no embedded scenario of that name (embedded: " + names + ")");
+}
+
+Scenario ParseScenario(const std::string& text, const std::string& display_name, const std::string& base_dir) {
+  return ParseScenarioSource(Source{display_name, base_dir, text});
+}
+
+VehicleParams LoadVehicle(const std::string& path) {
+  const Source src = fs::exists(path) ? ReadDisk(path) : ReadEmbedded(path);
+  return ReadVehicleObject(Parse(src), src.display, "");
+}
+
+std::vector<std::string> EmbeddedScenarioNames() {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < internal::kEmbeddedConfigCount; ++i) {
+    const std::string p = internal::kEmbeddedConfigs[i].path;
+    if (p.rfind("scenarios/", 0) == 0) names.push_back(fs::path(p).stem().string());
+  }
+  return names;
+}
+
+std::string EmbeddedConfig(const std::string& relative_path) {
+  const char* t = FindEmbedded(relative_path);
+  return t ? std::string(t) : std::string();
+}
+
+std::vector<std::string> ControllerNames() { return {"los_pid"}; }
+
+ControllerInstance MakeController(const std::string& name, const std::string& gains_path, const Scenario& scenario) {
+  const double period = scenario.sim.control_period;
+  const VehicleParams nominal = scenario.nominal.Resolve(scenario.vehicle);
+  ControllerInstance out;
+  out.name = name;
+  if (name == "los_pid") {
+    LosPidGains g;
+    out.gains_source = ReadGains(name, gains_path, &g);
+    out.gains_json = GainsText(name, g);
+    out.controller = std::make_unique<LosPidController>(g, nominal, period);
+    return out;
+  }
+  std::string names;
+  for (const auto& n : ControllerNames()) names += (names.empty() ? "" : ", ") + n;
+  throw ConfigError("", "--controller", name, "must be one of: " + names);
+}
+
+std::string ScenarioToJson(const Scenario& sc) {
+  json j;
+  j["name"] = sc.name;
+  j["description"] = sc.description;
+  j["source"] = sc.source;
+  j["vehicle"] = ToJson(sc.vehicle);
+  j["nominal_model"] = sc.nominal.explicit_vehicle ? json{{"vehicle", ToJson(sc.nominal.vehicle)}}
+                                                   : json{{"factor", sc.nominal.factor}};
+  j["current"] = ToJson(sc.current);
+  json traj = ToJson(sc.trajectory);
+  traj["segments"] = json::array();
+  for (const auto& s : sc.trajectory.segments) traj["segments"].push_back(ToJson(s));
+  j["trajectory"] = traj;
+  j["initial_state"] = ToJson(sc.initial);
+  j["sim"] = ToJson(sc.sim);
+  j["metrics"] = ToJson(sc.metrics);
+  return j.dump();
+}
+
+std::string MetricsToJson(const Metrics& m) {
+  json j;
+  j["e_l"] = Writer::Num(m.e_l);
+  j["e_b"] = Writer::Num(m.e_b);
+  j["E_2"] = Writer::Num(m.E_2);
+  j["L2_tau1"] = Writer::Num(m.L2_tau1);
+  j["L2_tau23"] = Writer::Num(m.L2_tau23);
+  j["max_error"] = Writer::Num(m.max_error);
+  j["final_error"] = Writer::Num(m.final_error);
+  j["settling_time"] = Writer::Num(m.settling_time);
+  j["samples"] = m.samples;
+  return j.dump();
+}
+
+std::string FieldReferenceMarkdown() {
+  std::string out;
+  out += DocTable("Vehicle (`vehicle`, files in `configs/vehicles/`)",
+                  "All fields are required in a vehicle file or inline vehicle object; `name` and `description` "
+                  "(strings) are optional.",
+                  VehicleParams{});
+  out += DocTable("Current (`current`)", "All fields optional.", CurrentParams{});
+  out += DocTable("Trajectory (`trajectory`)",
+                  "All fields optional; `segments` (an array of segment objects) replaces the paper's list.",
+                  TrajectoryParams::Paper());
+  out += DocTable("Trajectory segment (`trajectory/segments/N`)", "`type` is required; the rest optional.",
+                  TrajectorySegment{});
+  out += DocTable("Initial state (`initial_state`)", "All fields optional.", InitialState{});
+  out += DocTable("Run settings (`sim`)", "`duration` is required.", SimConfig{});
+  out += DocTable("Metrics (`metrics`)", "All fields optional. Windows must lie inside the run.", MetricsConfig{});
+  out += DocTable("LOS-PID gains (`controller`: `los_pid`)",
+                  "Gains files hold `\"controller\"` (required) and any of these fields; omitted ones keep the "
+                  "defaults shown.",
+                  LosPidGains{});
+  return out;
+}
+
+}  // namespace auv

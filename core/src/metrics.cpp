@@ -1,0 +1,68 @@
+#include "auv/metrics.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace auv {
+
+void MetricsConfig::Validate() const {
+  MetricsConfig copy = *this;
+  CheckFieldRules(copy, "MetricsConfig");
+  if (!(e_l_window[0] < e_l_window[1])) {
+    throw ConfigError("", "/e_l_window", "[" + FormatNumber(e_l_window[0]) + ", " + FormatNumber(e_l_window[1]) + "]",
+                      "window must satisfy lo < hi", "MetricsConfig");
+  }
+  if (!(e_b_window[0] < e_b_window[1])) {
+    throw ConfigError("", "/e_b_window", "[" + FormatNumber(e_b_window[0]) + ", " + FormatNumber(e_b_window[1]) + "]",
+                      "window must satisfy lo < hi", "MetricsConfig");
+  }
+}
+
+MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config) : config_(config) { config_.Validate(); }
+
+void MetricsAccumulator::Add(double t, double e, const Eigen::Vector3d& tau) {
+  // sample times are k * period; a tiny tolerance keeps window ends inclusive
+  constexpr double kTol = 1e-9;
+  if (n_ == 0) first_t_ = t;
+  ++n_;
+  sum_e2_ += e * e;
+  sum_tau1_ += tau[0] * tau[0];
+  sum_tau23_ += tau[1] * tau[1] + tau[2] * tau[2];
+  if (e > max_e_) max_e_ = e;
+  if (t >= config_.e_l_window[0] - kTol && t <= config_.e_l_window[1] + kTol && e > max_el_) max_el_ = e;
+  if (t >= config_.e_b_window[0] - kTol && t <= config_.e_b_window[1] + kTol && e > max_eb_) max_eb_ = e;
+  if (e > config_.settle_band) {
+    any_outside_ = true;
+    last_outside_ = t;
+  }
+  last_e_ = e;
+}
+
+Metrics MetricsAccumulator::Result() const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Metrics m;
+  m.samples = n_;
+  if (n_ == 0) {
+    m.e_l = m.e_b = m.E_2 = m.L2_tau1 = m.L2_tau23 = m.max_error = m.final_error = m.settling_time = nan;
+    return m;
+  }
+  const double n = static_cast<double>(n_);
+  m.e_l = max_el_ < 0 ? nan : max_el_;
+  m.e_b = max_eb_ < 0 ? nan : max_eb_;
+  m.E_2 = std::sqrt(sum_e2_ / n);
+  m.L2_tau1 = std::sqrt(sum_tau1_ / n);
+  m.L2_tau23 = std::sqrt(sum_tau23_ / n);
+  m.max_error = max_e_;
+  m.final_error = last_e_;
+  // settled at the sample after the last excursion; never settled if the last sample is outside
+  if (!any_outside_) {
+    m.settling_time = first_t_;
+  } else if (last_e_ > config_.settle_band) {
+    m.settling_time = nan;
+  } else {
+    m.settling_time = last_outside_;
+  }
+  return m;
+}
+
+}  // namespace auv

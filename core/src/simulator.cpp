@@ -1,0 +1,139 @@
+#include "auv/simulator.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "auv/angles.hpp"
+
+namespace auv {
+
+void SimConfig::Validate() const {
+  SimConfig copy = *this;
+  CheckFieldRules(copy, "SimConfig");
+  if (duration < control_period) {
+    throw ConfigError("", "/duration", FormatNumber(duration),
+                      "must be >= control_period = " + FormatNumber(control_period), "SimConfig");
+  }
+  const double n = duration / control_period;
+  if (std::abs(n - std::round(n)) > 1e-6 * n) {
+    throw ConfigError("", "/duration", FormatNumber(duration),
+                      "must be a whole number of control periods (" + FormatNumber(control_period) + " s)", "SimConfig");
+  }
+}
+
+State InitialState::ToState() const {
+  State x;
+  x << position, DegToRad(theta_deg), DegToRad(psi_deg), u, v, w, q, r;
+  return x;
+}
+
+const char* OutcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::kCompleted: return "completed";
+    case Outcome::kNonFiniteState: return "diverged_non_finite_state";
+    case Outcome::kNonFiniteInput: return "diverged_non_finite_input";
+    case Outcome::kPitchLimit: return "diverged_pitch_limit";
+    case Outcome::kErrorBound: return "diverged_error_bound";
+  }
+  return "unknown";
+}
+
+std::size_t Log::column(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i] == name) return i;
+  }
+  throw std::out_of_range("log has no column '" + name + "'");
+}
+
+RolloutResult Simulate(const Plant& plant,
+                       Controller* controller,
+                       const Trajectory& trajectory,
+                       const SimConfig& config,
+                       const State& x0,
+                       const MetricsConfig& metrics_config,
+                       const SimOptions& options) {
+  config.Validate();
+  const double dt = config.control_period;
+  if (std::abs(controller->period() - dt) > 1e-12) {
+    throw std::invalid_argument("Simulate: controller period " + FormatNumber(controller->period()) +
+                                " s differs from control_period " + FormatNumber(dt) + " s");
+  }
+  if (options.log_every < 1) throw std::invalid_argument("Simulate: log_every must be >= 1");
+  const long n_steps = std::lround(config.duration / dt);
+  const double max_pitch = DegToRad(config.max_pitch_deg);
+
+  RolloutResult result;
+  MetricsAccumulator acc(metrics_config);
+  const std::vector<std::string>& signals = controller->signal_names();
+  const std::size_t n_sig = signals.size();
+  std::vector<double> sig_buf(n_sig);
+  if (options.record_log) {
+    result.log.columns = {"t", "x", "y", "z", "theta", "psi", "u", "v", "w", "q", "r", "tau1", "tau2", "tau3",
+                          "x_d", "y_d", "z_d", "err_norm"};
+    result.log.columns.insert(result.log.columns.end(), signals.begin(), signals.end());
+    result.log.data.reserve((n_steps / options.log_every + 2) * result.log.columns.size());
+  }
+
+  controller->Reset();
+  Rk4Integrator integrator;
+  State x = x0, xdot;
+  Reference ref;
+  Input tau = Input::Zero();
+  const Input zero = Input::Zero();
+  const long progress_every = std::max(1L, n_steps / 20);
+
+  // CAUTION: hot loop
+  for (long k = 0; k <= n_steps; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    if (!x.allFinite()) {
+      result.outcome = Outcome::kNonFiniteState;
+      result.message = "state became non-finite at t = " + FormatNumber(t) + " s";
+      break;
+    }
+    if (std::abs(x[kTheta]) > max_pitch) {
+      result.outcome = Outcome::kPitchLimit;
+      result.message = "|theta| = " + FormatNumber(RadToDeg(std::abs(x[kTheta]))) + " deg exceeded " +
+                       FormatNumber(config.max_pitch_deg) + " deg at t = " + FormatNumber(t) + " s";
+      break;
+    }
+    trajectory.Evaluate(t, &ref);
+    plant.CalcDerivatives(t, x, zero, &xdot);  // position rows: the ground velocity
+    const Measurement m = Measure(x, xdot);
+    controller->Compute(t, m, ref, &tau);
+    if (!tau.allFinite()) {
+      result.outcome = Outcome::kNonFiniteInput;
+      result.message = "controller output became non-finite at t = " + FormatNumber(t) + " s";
+      break;
+    }
+    const double err = (x.segment<3>(kX) - ref.position).norm();
+    acc.Add(t, err, tau);
+    result.t_end = t;
+    result.steps = k;
+    if (options.record_log && (k % options.log_every == 0 || k == n_steps)) {
+      std::vector<double>& d = result.log.data;
+      d.push_back(t);
+      for (int i = 0; i < 10; ++i) d.push_back(x[i]);
+      for (int i = 0; i < 3; ++i) d.push_back(tau[i]);
+      for (int i = 0; i < 3; ++i) d.push_back(ref.position[i]);
+      d.push_back(err);
+      if (n_sig > 0) {
+        controller->GetSignals(sig_buf.data());
+        d.insert(d.end(), sig_buf.begin(), sig_buf.end());
+      }
+    }
+    if (err > config.max_error) {
+      result.outcome = Outcome::kErrorBound;
+      result.message = "position error " + FormatNumber(err) + " m exceeded " + FormatNumber(config.max_error) +
+                       " m at t = " + FormatNumber(t) + " s";
+      break;
+    }
+    if (k == n_steps) break;
+    if (options.progress && k % progress_every == 0) options.progress(static_cast<double>(k) / static_cast<double>(n_steps));
+    integrator.Advance(plant, t, dt, config.substeps, tau, &x);
+  }
+  if (options.progress) options.progress(1.0);
+  result.metrics = acc.Result();
+  return result;
+}
+
+}  // namespace auv

@@ -1,0 +1,142 @@
+// auvtune: tune, compare and benchmark trajectory-tracking controllers for torpedo AUVs.
+//
+// Exit codes: 0 success; 2 bad input (config, arguments); 3 a run diverged; 1 any other failure.
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include <unistd.h>
+
+#include "auv/config_io.hpp"
+#include "auv/file_io.hpp"
+#include "auv/scenario.hpp"
+#include "auv/simulator.hpp"
+#include "auv/tuner/report.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitDiverged = 3;
+
+// prints "label  42 %" on stderr, overwriting the line, when enabled
+class Progress {
+ public:
+  Progress(std::string label, bool enabled) : label_(std::move(label)), enabled_(enabled) {}
+  void operator()(double f) const {
+    if (!enabled_) return;
+    std::fprintf(stderr, "\r%s %3.0f %%", label_.c_str(), 100.0 * f);
+    if (f >= 1.0) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+  bool enabled() const { return enabled_; }
+
+ private:
+  std::string label_;
+  bool enabled_;
+};
+
+struct RunArgs {
+  std::string scenario{"table1"};
+  std::string controller{"los_pid"};
+  std::string gains;
+  std::string log;
+  std::string report;
+  int log_every{1};
+  bool progress{false};
+  bool quiet{false};
+};
+
+int Run(const RunArgs& a) {
+  const auv::Scenario sc = auv::LoadScenario(a.scenario);
+  auv::ControllerInstance ci = auv::MakeController(a.controller, a.gains, sc);
+  const auv::Plant plant(auv::VehicleModel(sc.vehicle), auv::Current(sc.current));
+  const auv::Trajectory traj(sc.trajectory);
+
+  const Progress progress(sc.name + "/" + ci.name, a.progress || (!a.quiet && ::isatty(2)));
+  auv::SimOptions opt;
+  opt.record_log = !a.log.empty();
+  opt.log_every = a.log_every;
+  if (progress.enabled()) opt.progress = [&progress](double f) { progress(f); };
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const auv::RolloutResult res =
+      auv::Simulate(plant, ci.controller.get(), traj, sc.sim, sc.initial.ToState(), sc.metrics, opt);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  auv::RunRecord rec;
+  rec.scenario = sc.name;
+  rec.scenario_json = auv::ScenarioToJson(sc);
+  rec.controller = ci.name;
+  rec.gains_json = ci.gains_json;
+  rec.gains_source = ci.gains_source;
+  rec.outcome = res.outcome;
+  rec.message = res.message;
+  rec.t_end = res.t_end;
+  rec.metrics = res.metrics;
+  rec.wall_time_s = wall;
+
+  if (!a.log.empty()) auv::WriteFileAtomically(a.log, auv::LogToCsv(res.log));
+  if (!a.report.empty()) auv::WriteFileAtomically(a.report, auv::RunReportJson(rec));
+  std::cout << auv::MetricsTable({rec});
+  if (res.diverged()) {
+    std::cout << "diverged: " << res.message << "\n";
+    return kExitDiverged;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"auvtune: tune, compare and benchmark trajectory-tracking controllers for underactuated "
+               "torpedo AUVs (Zhang et al., JMSE 2024, 12, 1643)."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "auvtune 0.1.0");
+
+  RunArgs run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Simulate one controller on one scenario and print its metrics");
+  run_cmd->add_option("scenario", run.scenario,
+                      "Scenario JSON file, or the name of an embedded scenario (table1, table2)")
+      ->capture_default_str();
+  run_cmd->add_option("--controller,-c", run.controller, "Controller: " + [] {
+    std::string s;
+    for (const auto& n : auv::ControllerNames()) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  }())->capture_default_str();
+  run_cmd->add_option("--gains,-g", run.gains, "Gains JSON file (default: the controller's built-in gains)");
+  run_cmd->add_option("--log", run.log, "Write the control-rate log as CSV to this file");
+  run_cmd->add_option("--log-every", run.log_every, "Keep one log row every N control steps")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  run_cmd->add_option("--report", run.report, "Write a JSON report (metrics, scenario, gains, outcome, wall time)");
+  run_cmd->add_flag("--progress", run.progress, "Show progress on stderr even when it is not a terminal");
+  run_cmd->add_flag("--quiet,-q", run.quiet, "No progress output");
+
+  CLI::App* fields_cmd = app.add_subcommand("fields", "Print the reference of every configuration field (Markdown)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*run_cmd) return Run(run);
+    if (*fields_cmd) {
+      std::cout << auv::FieldReferenceMarkdown();
+      return 0;
+    }
+  } catch (const auv::ConfigError& e) {
+    std::cerr << "auvtune: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "auvtune: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
