@@ -3,7 +3,11 @@ set(AUV_EMBEDDED_CONFIGS
     scenarios/table1.json
     scenarios/table2.json
     vehicles/paper.json
-    gains/los_pid.default.json)
+    gains/los_pid.default.json
+    gains/gappc.paper.json
+    gains/ppc.paper.json
+    gains/dcarc.paper.json
+    suites/paper.json)
 set(_embedded_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_configs.cpp")
 set(_abs_configs)
 foreach(f IN LISTS AUV_EMBEDDED_CONFIGS)
@@ -22,11 +26,14 @@ add_library(auv_core
     src/config_io.cpp
     src/controller.cpp
     src/current.cpp
+    src/dcarc.cpp
     src/fields.cpp
     src/file_io.cpp
     src/los_pid.cpp
     src/metrics.cpp
+    src/prescribed_performance.cpp
     src/simulator.cpp
+    src/suite.cpp
     src/trajectory.cpp
     src/vehicle_model.cpp
     "${_embedded_cpp}")

@@ -1,0 +1,32 @@
+# one GoogleTest executable per folder of the tree; tests are discovered by ctest
+function(auv_test_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE auv::core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json auv_warnings)
+  target_compile_definitions(${name} PRIVATE
+      AUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      AUV_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+      AUVTUNE_EXE="$<TARGET_FILE:auvtune>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+auv_test_executable(core_tests
+    core/alloc_counter.cpp
+    core/vehicle_model_test.cpp
+    core/current_test.cpp
+    core/trajectory_test.cpp
+    core/integrator_test.cpp
+    core/error_system_test.cpp
+    core/metrics_test.cpp
+    core/simulator_test.cpp
+    core/los_pid_test.cpp
+    core/config_io_test.cpp
+    # controllers of issue 3 (appended below this line)
+    core/prescribed_performance_test.cpp
+    core/dcarc_test.cpp
+    core/controller_properties_test.cpp
+)
+
+auv_test_executable(tuner_tests
+    tuner/cli_test.cpp)
+target_link_libraries(tuner_tests PRIVATE auv::tuner)
+add_dependencies(tuner_tests auvtune)

@@ -9,7 +9,9 @@
 #include <set>
 #include <sstream>
 
+#include "auv/dcarc.hpp"
 #include "auv/los_pid.hpp"
+#include "auv/prescribed_performance.hpp"
 #include "embedded_configs.hpp"
 
 namespace auv {
@@ -62,9 +64,52 @@ Source ReadRelative(const std::string& base_dir, const std::string& ref) {
   return ReadDisk(p.lexically_normal().string());
 }
 
+// JSON path of the first string equal to `needle` in j ("" if none)
+bool FindString(const json& j, const std::string& needle, std::string* path) {
+  if (j.is_string()) return j.get<std::string>() == needle;
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      std::string sub;
+      if (FindString(it.value(), needle, &sub)) {
+        *path = "/" + it.key() + sub;
+        return true;
+      }
+    }
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      std::string sub;
+      if (FindString(j[i], needle, &sub)) {
+        *path = "/" + std::to_string(i) + sub;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 json Parse(const Source& src) {
   try {
     return json::parse(src.text);
+  } catch (const json::out_of_range& e) {
+    // a number literal beyond the range of a double (e.g. 1e999): locate it by re-parsing with a marker
+    const std::string what = e.what();
+    const auto a = what.find('\''), b = what.rfind('\'');
+    if (e.id == 406 && a != std::string::npos && b > a) {
+      const std::string literal = what.substr(a + 1, b - a - 1);
+      const auto at = src.text.find(literal);
+      if (at != std::string::npos) {
+        std::string marked = src.text;
+        marked.replace(at, literal.size(), "\"__auv_nonfinite_marker__\"");
+        std::string path;
+        try {
+          if (FindString(json::parse(marked), "__auv_nonfinite_marker__", &path)) {
+            throw ConfigError(src.display, path, literal, "must be finite (the number overflows a double)");
+          }
+        } catch (const json::exception&) {
+        }
+      }
+    }
+    throw ConfigError(src.display, "", "", std::string("malformed JSON: ") + what);
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     const auto pos = what.find("parse error");
@@ -94,11 +139,11 @@ class Reader {
   }
 
   // returns nullptr when absent (after checking requiredness); marks the key as known
-  const json* Take(const char* name) {
+  const json* Take(const char* name, bool optional = false) {
     known_.insert(name);
     auto it = obj_.find(name);
     if (it == obj_.end()) {
-      if (all_required_ || required_.count(name)) throw Error(name, "", "required field is missing");
+      if (!optional && (all_required_ || required_.count(name))) throw Error(name, "", "required field is missing");
       return nullptr;
     }
     return &*it;
@@ -148,7 +193,7 @@ class Reader {
     throw Error(name, Shown(*v), "must be one of " + options);
   }
   std::string String(const char* name, const std::string& fallback) {
-    const json* v = Take(name);
+    const json* v = Take(name, !required_.count(name));
     if (!v) return fallback;
     if (!v->is_string()) throw Error(name, Shown(*v), "must be a string");
     return v->get<std::string>();
@@ -396,6 +441,142 @@ std::string GainsText(const std::string& name, const G& g) {
   return j.dump();
 }
 
+// resolves "name" or a path to a Source: disk first, then embedded (folder/name.json)
+Source ReadNamed(const std::string& name_or_path, const std::string& folder) {
+  if (fs::exists(name_or_path)) {
+    if (fs::is_directory(name_or_path)) throw ConfigError(name_or_path, "", "", "is a folder, not a config file");
+    return ReadDisk(name_or_path);
+  }
+  std::string rel = name_or_path;
+  if (IsEmbedded(rel)) rel = rel.substr(std::string(kEmbeddedPrefix).size());
+  if (FindEmbedded(rel)) return ReadEmbedded(rel);
+  if (FindEmbedded(folder + "/" + rel + ".json")) return ReadEmbedded(folder + "/" + rel + ".json");
+  std::string names;
+  for (std::size_t i = 0; i < internal::kEmbeddedConfigCount; ++i) {
+    const std::string p = internal::kEmbeddedConfigs[i].path;
+    if (p.rfind(folder + "/", 0) == 0) names += (names.empty() ? "" : ", ") + fs::path(p).stem().string();
+  }
+  throw ConfigError(name_or_path, "", "", "no such file, and no embedded " + folder + " entry of that name (embedded: " +
+                                              names + ")");
+}
+
+std::vector<std::string> ReadStringList(const json& v, const Reader& r, const std::string& name) {
+  if (!v.is_array()) throw r.Error(name, Shown(v), "must be an array of strings");
+  std::vector<std::string> out;
+  for (const json& e : v) {
+    if (!e.is_string()) throw r.Error(name, Shown(v), "must be an array of strings");
+    out.push_back(e.get<std::string>());
+  }
+  return out;
+}
+
+// path under which a referenced file is given to MakeController (keeps the embedded prefix)
+std::string ResolvedPath(const Source& base, const std::string& ref) {
+  if (IsEmbedded(base.base_dir)) {
+    const std::string dir = base.base_dir.substr(std::string(kEmbeddedPrefix).size());
+    return kEmbeddedPrefix + (fs::path(dir) / ref).lexically_normal().generic_string();
+  }
+  const fs::path p = fs::path(ref).is_absolute() ? fs::path(ref) : fs::path(base.base_dir) / ref;
+  return p.lexically_normal().string();
+}
+
+Suite ParseSuiteSource(const Source& src) {
+  const json j = Parse(src);
+  Suite suite;
+  suite.source = src.display;
+  Reader r(j, src.display, "", false, {"name", "controllers", "scenarios"});
+  suite.name = r.String("name", "");
+  suite.description = r.String("description", "");
+  const std::vector<std::string> known = ControllerNames();
+  const json* cs = r.Take("controllers");
+  if (!cs->is_array() || cs->empty()) throw r.Error("controllers", Shown(*cs), "must be a non-empty array");
+  for (std::size_t i = 0; i < cs->size(); ++i) {
+    const std::string at = "/controllers/" + std::to_string(i);
+    Reader cr((*cs)[i], src.display, at, false, {"name"});
+    SuiteController c;
+    c.name = cr.String("name", "");
+    if (std::find(known.begin(), known.end(), c.name) == known.end()) {
+      throw cr.Error("name", "\"" + c.name + "\"", "must be a known controller");
+    }
+    const std::string gains = cr.String("gains", "");
+    if (!gains.empty()) c.gains_path = ResolvedPath(src, gains);
+    cr.Finish();
+    suite.controllers.push_back(c);
+  }
+  const json* ss = r.Take("scenarios");
+  if (!ss->is_array() || ss->empty()) throw r.Error("scenarios", Shown(*ss), "must be a non-empty array");
+  for (std::size_t i = 0; i < ss->size(); ++i) {
+    const std::string at = "/scenarios/" + std::to_string(i);
+    Reader sr((*ss)[i], src.display, at, false, {"table", "scenario"});
+    SuiteScenario s;
+    s.table = sr.String("table", "");
+    if (s.table.empty() || s.table.find_first_of("/\\ ") != std::string::npos) {
+      throw sr.Error("table", "\"" + s.table + "\"", "must be a non-empty file-name stem");
+    }
+    s.title = sr.String("title", s.table);
+    const Source scen = ReadRelative(src.base_dir, sr.String("scenario", ""));
+    s.scenario = ParseScenarioSource(scen);
+    if (const json* p = sr.Take("paper")) {
+      Reader pr(*p, src.display, at + "/paper", false);
+      for (auto it = p->begin(); it != p->end(); ++it) {
+        if (std::find(known.begin(), known.end(), it.key()) == known.end()) {
+          throw pr.Error(it.key(), Shown(it.value()), "must be a known controller");
+        }
+        PaperRow row;
+        Reader rr(it.value(), src.display, at + "/paper/" + it.key(), true);
+        rr.Field("e_l", &row.e_l, NonNegative(), "", "");
+        rr.Field("e_b", &row.e_b, NonNegative(), "", "");
+        rr.Field("E_2", &row.E_2, NonNegative(), "", "");
+        rr.Field("L2_tau1", &row.L2_tau1, NonNegative(), "", "");
+        rr.Field("L2_tau23", &row.L2_tau23, NonNegative(), "", "");
+        rr.Finish();
+        s.paper[it.key()] = row;
+      }
+    }
+    auto check_metric = [&](const Reader& rr, const std::string& m) {
+      for (const char* ok : {"e_l", "e_b", "E_2", "L2_tau1", "L2_tau23"}) {
+        if (m == ok) return;
+      }
+      throw rr.Error("metric", "\"" + m + "\"", "must be one of e_l, e_b, E_2, L2_tau1, L2_tau23");
+    };
+    if (const json* imps = sr.Take("improvements")) {
+      if (!imps->is_array()) throw sr.Error("improvements", Shown(*imps), "must be an array");
+      for (std::size_t k = 0; k < imps->size(); ++k) {
+        Reader ir((*imps)[k], src.display, at + "/improvements/" + std::to_string(k), true);
+        ImprovementClaim c;
+        c.controller = ir.String("controller", "");
+        c.baseline = ir.String("baseline", "");
+        c.metric = ir.String("metric", "");
+        check_metric(ir, c.metric);
+        ir.Field("paper_percent", &c.paper_percent, AnyFinite(), "%", "");
+        ir.Finish();
+        s.improvements.push_back(c);
+      }
+    }
+    if (const json* cl = sr.Take("claims")) {
+      if (!cl->is_array()) throw sr.Error("claims", Shown(*cl), "must be an array");
+      for (std::size_t k = 0; k < cl->size(); ++k) {
+        Reader ir((*cl)[k], src.display, at + "/claims/" + std::to_string(k), true);
+        RankClaim c;
+        c.text = ir.String("text", "");
+        c.controller = ir.String("controller", "");
+        c.metric = ir.String("metric", "");
+        check_metric(ir, c.metric);
+        const std::string rank = ir.String("rank", "");
+        if (rank != "lowest" && rank != "highest") throw ir.Error("rank", "\"" + rank + "\"", "must be \"lowest\" or \"highest\"");
+        c.highest = rank == "highest";
+        c.among = ReadStringList(*ir.Take("among"), ir, "among");
+        ir.Finish();
+        s.claims.push_back(c);
+      }
+    }
+    sr.Finish();
+    suite.scenarios.push_back(std::move(s));
+  }
+  r.Finish();
+  return suite;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- public API
@@ -418,17 +599,7 @@ void Scenario::Validate() const {
 }
 
 Scenario LoadScenario(const std::string& name_or_path) {
-  if (fs::exists(name_or_path)) {
-    if (fs::is_directory(name_or_path)) throw ConfigError(name_or_path, "", "", "is a folder, not a scenario file");
-    return ParseScenarioSource(ReadDisk(name_or_path));
-  }
-  std::string rel = name_or_path;
-  if (IsEmbedded(rel)) rel = rel.substr(std::string(kEmbeddedPrefix).size());
-  if (FindEmbedded(rel)) return ParseScenarioSource(ReadEmbedded(rel));
-  if (FindEmbedded("scenarios/" + rel + ".json")) return ParseScenarioSource(ReadEmbedded("scenarios/" + rel + ".json"));
-  std::string names;
-  for (const auto& n : EmbeddedScenarioNames()) names += (names.empty() ? "" : ", ") + n;
-  throw ConfigError(name_or_path, "", "", "no such file, and no embedded scenario of that name (embedded: " + names + ")");
+  return ParseScenarioSource(ReadNamed(name_or_path, "scenarios"));
 }
 
 Scenario ParseScenario(const std::string& text, const std::string& display_name, const std::string& base_dir) {
@@ -439,6 +610,8 @@ VehicleParams LoadVehicle(const std::string& path) {
   const Source src = fs::exists(path) ? ReadDisk(path) : ReadEmbedded(path);
   return ReadVehicleObject(Parse(src), src.display, "");
 }
+
+Suite LoadSuite(const std::string& name_or_path) { return ParseSuiteSource(ReadNamed(name_or_path, "suites")); }
 
 std::vector<std::string> EmbeddedScenarioNames() {
   std::vector<std::string> names;
@@ -454,7 +627,7 @@ std::string EmbeddedConfig(const std::string& relative_path) {
   return t ? std::string(t) : std::string();
 }
 
-std::vector<std::string> ControllerNames() { return {"los_pid"}; }
+std::vector<std::string> ControllerNames() { return {"gappc", "ppc", "dcarc", "los_pid"}; }
 
 ControllerInstance MakeController(const std::string& name, const std::string& gains_path, const Scenario& scenario) {
   const double period = scenario.sim.control_period;
@@ -466,6 +639,27 @@ ControllerInstance MakeController(const std::string& name, const std::string& ga
     out.gains_source = ReadGains(name, gains_path, &g);
     out.gains_json = GainsText(name, g);
     out.controller = std::make_unique<LosPidController>(g, nominal, period);
+    return out;
+  }
+  if (name == "gappc") {
+    GappcGains g;
+    out.gains_source = ReadGains(name, gains_path, &g);
+    out.gains_json = GainsText(name, g);
+    out.controller = std::make_unique<PrescribedPerformanceController>(g, period);
+    return out;
+  }
+  if (name == "ppc") {
+    PpcGains g;
+    out.gains_source = ReadGains(name, gains_path, &g);
+    out.gains_json = GainsText(name, g);
+    out.controller = std::make_unique<PrescribedPerformanceController>(g, period);
+    return out;
+  }
+  if (name == "dcarc") {
+    DcarcGains g;
+    out.gains_source = ReadGains(name, gains_path, &g);
+    out.gains_json = GainsText(name, g);
+    out.controller = std::make_unique<DcarcController>(g, nominal, period);
     return out;
   }
   std::string names;
@@ -525,6 +719,16 @@ std::string FieldReferenceMarkdown() {
                   "Gains files hold `\"controller\"` (required) and any of these fields; omitted ones keep the "
                   "defaults shown.",
                   LosPidGains{});
+  out += DocTable("GAPPC gains (`controller`: `gappc`)",
+                  "Gaze-assisted prescribed performance control (SPEC 3); defaults are the paper's gains "
+                  "(configs/gains/gappc.paper.json).",
+                  GappcGains{});
+  out += DocTable("PPC gains (`controller`: `ppc`)",
+                  "Prescribed performance baseline with a time-only first-loop envelope (SPEC 4).", PpcGains{});
+  out += DocTable("DCARC gains (`controller`: `dcarc`)",
+                  "Desired-compensation adaptive robust control, SPEC 5 reconstruction; uses the scenario's nominal "
+                  "model for the initial estimates and their boxes.",
+                  DcarcGains{});
   return out;
 }
 

@@ -17,7 +17,7 @@ Eigen::Matrix3d BodyToNed(double theta, double psi) {
 VehicleParams VehicleParams::Scaled(double factor) const {
   VehicleParams p = *this;
   for (double* f : {&p.m11, &p.m22, &p.m33, &p.m55, &p.m66, &p.Xu, &p.Yv, &p.Zw, &p.Mq, &p.Nr,
-                    &p.Xuu, &p.Yvv, &p.Zww, &p.Mqq, &p.Nrr, &p.W, &p.B, &p.zG, &p.zB}) {
+                    &p.Xuu, &p.Yvv, &p.Zww, &p.Mqq, &p.Nrr, &p.W, &p.B}) {
     *f *= factor;
   }
   return p;

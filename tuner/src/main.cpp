@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -15,6 +16,7 @@
 #include "auv/file_io.hpp"
 #include "auv/scenario.hpp"
 #include "auv/simulator.hpp"
+#include "auv/tuner/compare.hpp"
 #include "auv/tuner/report.hpp"
 
 namespace {
@@ -89,6 +91,53 @@ int Run(const RunArgs& a) {
   return 0;
 }
 
+struct CompareArgs {
+  std::string suite{"paper"};
+  std::string out{"results"};
+  int jobs{0};
+  bool progress{false};
+  bool quiet{false};
+};
+
+int Compare(const CompareArgs& a) {
+  namespace fs = std::filesystem;
+  const auv::Suite suite = auv::LoadSuite(a.suite);
+  if (!fs::is_directory(a.out)) {
+    std::error_code ec;
+    fs::create_directories(a.out, ec);
+    if (ec) throw std::runtime_error(a.out + ": cannot create the output folder");
+  }
+  const bool show = a.progress || (!a.quiet && ::isatty(2));
+  auv::CompareOptions opt;
+  opt.jobs = a.jobs;
+  if (show) {
+    opt.progress = [](int done, int total) {
+      std::fprintf(stderr, "\rcompare: %d/%d runs", done, total);
+      if (done == total) std::fprintf(stderr, "\n");
+      std::fflush(stderr);
+    };
+  }
+  const auv::CompareResult res = auv::RunSuite(suite, opt);
+  // render everything first, then write: a failure leaves no partial set of files
+  std::vector<std::pair<std::string, std::string>> files;
+  std::vector<auv::RunRecord> all;
+  for (const auv::TableResult& t : res.tables) {
+    const std::string stem = (fs::path(a.out) / t.scenario->table).string();
+    files.emplace_back(stem + ".md", auv::TableMarkdown(suite, t));
+    files.emplace_back(stem + ".json", auv::TableJson(suite, t, res));
+    all.insert(all.end(), t.runs.begin(), t.runs.end());
+  }
+  for (const auto& [path, text] : files) auv::WriteFileAtomically(path, text);
+  std::cout << auv::MetricsTable(all);
+  std::printf("suite %s: %zu runs on %d threads in %.2f s; wrote", suite.name.c_str(), all.size(), res.jobs,
+              res.wall_time_s);
+  for (const auto& f : files) std::printf(" %s", f.first.c_str());
+  std::printf("\n");
+  bool diverged = false;
+  for (const auv::RunRecord& r : all) diverged = diverged || r.outcome != auv::Outcome::kCompleted;
+  return diverged ? kExitDiverged : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,6 +165,18 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--progress", run.progress, "Show progress on stderr even when it is not a terminal");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress output");
 
+  CompareArgs cmp;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "Run every controller of a suite on every scenario in parallel; write Markdown and JSON tables");
+  compare_cmd->add_option("suite", cmp.suite, "Suite JSON file, or the name of an embedded suite (paper)")
+      ->capture_default_str();
+  compare_cmd->add_option("--out,-o", cmp.out, "Output folder for TABLE.md and TABLE.json")->capture_default_str();
+  compare_cmd->add_option("--jobs,-j", cmp.jobs, "Worker threads (0: one per core)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  compare_cmd->add_flag("--progress", cmp.progress, "Show progress on stderr even when it is not a terminal");
+  compare_cmd->add_flag("--quiet,-q", cmp.quiet, "No progress output");
+
   CLI::App* fields_cmd = app.add_subcommand("fields", "Print the reference of every configuration field (Markdown)");
 
   try {
@@ -127,6 +188,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run_cmd) return Run(run);
+    if (*compare_cmd) return Compare(cmp);
     if (*fields_cmd) {
       std::cout << auv::FieldReferenceMarkdown();
       return 0;

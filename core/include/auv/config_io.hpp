@@ -13,6 +13,7 @@
 
 #include "auv/controller.hpp"
 #include "auv/scenario.hpp"
+#include "auv/suite.hpp"
 #include "auv/vehicle_params.hpp"
 
 namespace auv {
@@ -24,6 +25,10 @@ Scenario LoadScenario(const std::string& name_or_path);
 Scenario ParseScenario(const std::string& text, const std::string& display_name, const std::string& base_dir);
 /// Loads a vehicle file (every parameter is required).
 VehicleParams LoadVehicle(const std::string& path);
+
+/// Loads a comparison suite from a file or the embedded configs/ ("paper" -> suites/paper.json).
+/// Its scenarios and gains files are resolved and validated; every controller name must exist.
+Suite LoadSuite(const std::string& name_or_path);
 
 /// Names of the embedded scenarios (configs/scenarios/*.json), e.g. {"table1", "table2"}.
 std::vector<std::string> EmbeddedScenarioNames();

@@ -35,7 +35,9 @@ struct VehicleParams {
   /// Restoring-moment coefficient z_G W - z_B B (N m); 362.6 for the defaults.
   double restoring() const { return zG * W - zB * B; }
 
-  /// Every parameter multiplied by `factor` (the DCARC's "20 % high" nominal model uses 1.2).
+  /// Masses, drag coefficients, W and B multiplied by `factor`; z_G and z_B (lengths, not
+  /// coefficients) are kept, so every regressor parameter, including the restoring coefficient
+  /// z_G W - z_B B, is scaled by exactly `factor` (the DCARC's "20 % high" model uses 1.2).
   VehicleParams Scaled(double factor) const;
 
   /// Throws ConfigError unless all fields are finite, masses and drag positive, and

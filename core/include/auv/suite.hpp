@@ -1,0 +1,56 @@
+#pragma once
+/// @file suite.hpp
+/// A comparison suite: controllers x scenarios, with published reference numbers and claims.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "auv/scenario.hpp"
+
+namespace auv {
+
+/// The five indices of the paper's tables (m, m, m, N, N m).
+struct PaperRow {
+  double e_l{0}, e_b{0}, E_2{0}, L2_tau1{0}, L2_tau23{0};
+};
+
+/// A published relative improvement: (value(controller) - value(baseline)) / value(baseline), in %.
+struct ImprovementClaim {
+  std::string controller, baseline, metric;
+  double paper_percent{0};  // %, as printed in the paper
+};
+
+/// A qualitative claim: `controller` has the lowest / highest `metric` among `among`.
+struct RankClaim {
+  std::string controller, metric;
+  bool highest{false};
+  std::vector<std::string> among;
+  std::string text;  // the claim in words
+};
+
+struct SuiteController {
+  std::string name;        // controller name (MakeController)
+  std::string gains_path;  // resolved gains file ("" = built-in defaults)
+};
+
+struct SuiteScenario {
+  std::string table;                        // output name, e.g. "table1" -> table1.md, table1.json
+  std::string title;                        // heading of the table
+  Scenario scenario;
+  std::map<std::string, PaperRow> paper;    // controller name -> published values (may be empty)
+  std::vector<ImprovementClaim> improvements;
+  std::vector<RankClaim> claims;
+};
+
+struct Suite {
+  std::string name, description, source;
+  std::vector<SuiteController> controllers;
+  std::vector<SuiteScenario> scenarios;
+};
+
+/// Metric value by name ("e_l", "e_b", "E_2", "L2_tau1", "L2_tau23"); throws std::out_of_range.
+double MetricByName(const Metrics& m, const std::string& name);
+double PaperByName(const PaperRow& r, const std::string& name);
+
+}  // namespace auv

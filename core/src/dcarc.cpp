@@ -1,0 +1,206 @@
+#include "auv/dcarc.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "auv/state.hpp"
+
+namespace auv {
+
+namespace {
+
+// regressors psi_11 .. psi_22 of SPEC 5 at the motion (u, v, w, q, r, theta)
+struct Regressors {
+  Eigen::Matrix<double, 5, 1> r11;
+  Eigen::Vector3d r12, r13;
+  Eigen::Matrix<double, 5, 1> r21;
+  Eigen::Vector4d r22;
+};
+
+void EvalRegressors(double u, double v, double w, double q, double r, double theta, const Eigen::Vector3d& sigma,
+                    double qd_dot, double rd_dot, Regressors* out) {
+  const double tt = std::tan(theta);
+  out->r11 << -r * v + q * w - sigma[0], v * r, -w * q, -u, -std::abs(u) * u;
+  out->r12 << r * w * tt - sigma[1], -v, -std::abs(v) * v;
+  out->r13 << -r * v * tt - sigma[2], -w, -std::abs(w) * w;
+  out->r21 << u * w, -q, -std::abs(q) * q, -std::sin(theta), -qd_dot;
+  out->r22 << -u * v, -r, -std::abs(r) * r, -rd_dot;
+}
+
+// componentwise discrete projection x <- clip(x + step, lo, hi)
+template <class V>
+void ProjectInto(const V& step, const V& lo, const V& hi, V* x) {
+  *x = (*x + step).cwiseMax(lo).cwiseMin(hi);
+}
+
+}  // namespace
+
+void DcarcGains::Validate() const {
+  DcarcGains copy = *this;
+  CheckFieldRules(copy, "DcarcGains");
+}
+
+DcarcParameters DcarcParameters::FromVehicle(const VehicleParams& p) {
+  DcarcParameters th;
+  const double d2 = p.m22 - p.m11, d3 = p.m33 - p.m11;
+  th.th11 << p.m11, p.m22, p.m33, p.Xu, p.Xuu;
+  th.th12 << p.m22 / d2, p.Yv / d2, p.Yvv / d2;
+  th.th13 << p.m33 / d3, p.Zw / d3, p.Zww / d3;
+  th.th21 << d3, p.Mq, p.Mqq, p.restoring(), p.m55;
+  th.th22 << d2, p.Nr, p.Nrr, p.m66;
+  return th;
+}
+
+DcarcController::DcarcController(const DcarcGains& gains, const VehicleParams& nominal, double period)
+    : Controller(period), gains_(gains) {
+  gains_.Validate();
+  nominal.Validate();
+  th0_ = DcarcParameters::FromVehicle(nominal);
+  // boxes [box_lo, box_hi] x vartheta_hat(0), ordered for negative entries
+  auto box = [this](const auto& x0, auto* lo, auto* hi) {
+    *lo = (gains_.box_lo * x0).cwiseMin(gains_.box_hi * x0);
+    *hi = (gains_.box_lo * x0).cwiseMax(gains_.box_hi * x0);
+  };
+  box(th0_.th11, &lo_.th11, &hi_.th11);
+  box(th0_.th12, &lo_.th12, &hi_.th12);
+  box(th0_.th13, &lo_.th13, &hi_.th13);
+  box(th0_.th21, &lo_.th21, &hi_.th21);
+  box(th0_.th22, &lo_.th22, &hi_.th22);
+  Reset();
+}
+
+void DcarcController::Reset() {
+  th_ = th0_;
+  dhat1_.setZero();
+  dhat2_.setZero();
+  qd_filt_ = rd_filt_ = 0.0;
+  initialised_ = false;
+  y1_.setZero();
+  y2_.setZero();
+  q_d_ = r_d_ = qd_dot_ = rd_dot_ = 0.0;
+}
+
+void DcarcController::Compute(double, const Measurement& m, const Reference& ref, Input* tau) {
+  const DcarcGains& g = gains_;
+  const double dt = period();
+
+  // first-loop error and sigma = beta + S_1 y_1 (SPEC 2.1)
+  const Eigen::Matrix3d R = BodyToNed(m.theta, m.psi);
+  const Eigen::Vector3d e = m.eta1 - ref.position;
+  const Eigen::Vector3d e_dot = m.eta1_dot - ref.velocity;
+  y1_ = R.transpose() * (e_dot + g.k1.cwiseProduct(e));
+  const Eigen::Vector3d beta = R.transpose() * (ref.acceleration - g.k1.cwiseProduct(e_dot));
+  const double tt = std::tan(m.theta);
+  Eigen::Matrix3d S1;
+  S1 << 0.0, -m.r, m.q, m.r, 0.0, m.r * tt, -m.q, -m.r * tt, 0.0;
+  const Eigen::Vector3d sigma = beta + S1 * y1_;
+
+  // body components of the ground velocity stand in for the unmeasured v, w
+  const Eigen::Vector3d nu_g = R.transpose() * m.eta1_dot;
+
+  // reference motion along the path tangent: U_d, theta_r, q_r = theta_r_dot, r_r = psi_r_dot cos(theta_r)
+  const Eigen::Vector3d& vd = ref.velocity;
+  const Eigen::Vector3d& ad = ref.acceleration;
+  const double h_sq = vd.x() * vd.x() + vd.y() * vd.y();
+  const double hh = std::sqrt(h_sq);
+  const double u_d = vd.norm();
+  const double theta_r = -std::atan2(vd.z(), hh);
+  double psi_r_dot = 0.0, theta_r_dot = 0.0;
+  if (h_sq > 1e-12) {
+    psi_r_dot = (vd.x() * ad.y() - vd.y() * ad.x()) / h_sq;
+    const double h_dot = (vd.x() * ad.x() + vd.y() * ad.y()) / hh;
+    theta_r_dot = -(hh * ad.z() - vd.z() * h_dot) / (h_sq + vd.z() * vd.z());
+  }
+  const double q_r = theta_r_dot;
+  const double r_r = psi_r_dot * std::cos(theta_r);
+
+  // robust-feedback gains k_s + h^2 / (4 eps)
+  const Eigen::Vector3d k1e = g.k_s1 + g.h1.cwiseProduct(g.h1).cwiseQuotient(4.0 * g.eps1);
+  const Eigen::Vector2d k2e = g.k_s2 + g.h2.cwiseProduct(g.h2).cwiseQuotient(4.0 * g.eps2);
+  const bool desired = g.regressor == DcarcGains::Regressor::kDesired;
+
+  // loop-1 regressors (the q_d, r_d derivative entries are filled in below)
+  Regressors psi;
+  if (desired) {
+    EvalRegressors(u_d, 0.0, 0.0, q_r, r_r, theta_r, sigma, 0.0, 0.0, &psi);
+  } else {
+    EvalRegressors(m.u, nu_g[1], nu_g[2], m.q, m.r, m.theta, sigma, 0.0, 0.0, &psi);
+  }
+
+  // loop-1 laws: tau_1, u_s r_d, -u_s q_d
+  const double u_s = std::max(m.u, g.u_floor);
+  const double tau1 = -psi.r11.dot(th_.th11) - dhat1_[0] - k1e[0] * y1_[0];
+  const double us_rd = -psi.r12.dot(th_.th12) - dhat1_[1] - k1e[1] * y1_[1];
+  const double us_mqd = -psi.r13.dot(th_.th13) - dhat1_[2] - k1e[2] * y1_[2];
+  r_d_ = std::clamp(us_rd / u_s, -g.rate_limit, g.rate_limit);
+  q_d_ = std::clamp(-us_mqd / u_s, -g.rate_limit, g.rate_limit);
+
+  // dirty derivative s / (T_f s + 1) of the saturated commands (exact zero-order-hold filter)
+  if (!initialised_) {
+    qd_filt_ = q_d_;
+    rd_filt_ = r_d_;
+  }
+  qd_dot_ = (q_d_ - qd_filt_) / g.T_f;
+  rd_dot_ = (r_d_ - rd_filt_) / g.T_f;
+  const double alpha = 1.0 - std::exp(-dt / g.T_f);
+  qd_filt_ += alpha * (q_d_ - qd_filt_);
+  rd_filt_ += alpha * (r_d_ - rd_filt_);
+  psi.r21[4] = -qd_dot_;
+  psi.r22[3] = -rd_dot_;
+
+  // loop 2 with the cross terms +u y_13, -u y_12 that cancel c_1 in V_dot
+  y2_ = Eigen::Vector2d(m.q - q_d_, m.r - r_d_);
+  const double tau2 = -psi.r21.dot(th_.th21) - dhat2_[0] - k2e[0] * y2_[0] + m.u * y1_[2];
+  const double tau3 = -psi.r22.dot(th_.th22) - dhat2_[1] - k2e[1] * y2_[1] - m.u * y1_[1];
+
+  // adaptation with discontinuous projection onto the boxes
+  ProjectInto<Eigen::Matrix<double, 5, 1>>(dt * y1_[0] * g.gamma_theta11.cwiseProduct(psi.r11), lo_.th11, hi_.th11,
+                                           &th_.th11);
+  ProjectInto<Eigen::Vector3d>(dt * y1_[1] * g.gamma_theta12.cwiseProduct(psi.r12), lo_.th12, hi_.th12, &th_.th12);
+  ProjectInto<Eigen::Vector3d>(dt * y1_[2] * g.gamma_theta13.cwiseProduct(psi.r13), lo_.th13, hi_.th13, &th_.th13);
+  ProjectInto<Eigen::Matrix<double, 5, 1>>(dt * y2_[0] * g.gamma_theta21.cwiseProduct(psi.r21), lo_.th21, hi_.th21,
+                                           &th_.th21);
+  ProjectInto<Eigen::Vector4d>(dt * y2_[1] * g.gamma_theta22.cwiseProduct(psi.r22), lo_.th22, hi_.th22, &th_.th22);
+  // fast dynamic compensation |d_hat| <= d_M
+  ProjectInto<Eigen::Vector3d>(dt * g.gamma_d1.cwiseProduct(y1_), -g.d_M1, g.d_M1, &dhat1_);
+  ProjectInto<Eigen::Vector2d>(dt * g.gamma_d2.cwiseProduct(y2_), -g.d_M2, g.d_M2, &dhat2_);
+
+  *tau = Input(tau1, tau2, tau3);
+  if (g.saturate) {
+    (*tau)[0] = std::clamp((*tau)[0], -g.tau1_max, g.tau1_max);
+    (*tau)[1] = std::clamp((*tau)[1], -g.tau23_max, g.tau23_max);
+    (*tau)[2] = std::clamp((*tau)[2], -g.tau23_max, g.tau23_max);
+  }
+  initialised_ = true;
+}
+
+const std::vector<std::string>& DcarcController::signal_names() const {
+  static const std::vector<std::string> kNames{
+      "y1_1",        "y1_2",       "y1_3",      "y2_1",      "y2_2",      "q_d",        "r_d",
+      "th11_m11",    "th11_m22",   "th11_m33",  "th11_Xu",   "th11_Xuu",  "th12_p12",   "th12_Yv",
+      "th12_Yvv",    "th13_p13",   "th13_Zw",   "th13_Zww",  "th21_m33m11", "th21_Mq",  "th21_Mqq",
+      "th21_restoring", "th21_m55", "th22_m22m11", "th22_Nr", "th22_Nrr",  "th22_m66",  "dhat1_1",
+      "dhat1_2",     "dhat1_3",    "dhat2_1",   "dhat2_2",   "qd_dot",    "rd_dot"};
+  return kNames;
+}
+
+void DcarcController::GetSignals(double* out) const {
+  auto put = [&out](const auto& v) {
+    for (int i = 0; i < v.size(); ++i) *out++ = v[i];
+  };
+  put(y1_);
+  put(y2_);
+  *out++ = q_d_;
+  *out++ = r_d_;
+  put(th_.th11);
+  put(th_.th12);
+  put(th_.th13);
+  put(th_.th21);
+  put(th_.th22);
+  put(dhat1_);
+  put(dhat2_);
+  *out++ = qd_dot_;
+  *out++ = rd_dot_;
+}
+
+}  // namespace auv

@@ -1,0 +1,245 @@
+#include "auv/prescribed_performance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "auv/angles.hpp"
+#include "auv/state.hpp"
+
+namespace auv {
+
+namespace {
+
+// absolute floor of rho_1,0 when the reset floor is switched off (avoids 0/0 in xi)
+constexpr double kRhoMin = 1e-9;
+
+double Sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+// a -> b with |step| <= limit; `err` = b - a (already wrapped for angles)
+double RateLimited(double a, double b, double err, double limit) {
+  return std::abs(err) < limit ? b : a + Sign(err) * limit;
+}
+
+}  // namespace
+
+void PrescribedPerformanceLoopGains::Validate() const {
+  PrescribedPerformanceLoopGains copy = *this;
+  CheckFieldRules(copy, "PrescribedPerformanceLoopGains");
+}
+
+void GappcGains::Validate() const {
+  GappcGains copy = *this;
+  CheckFieldRules(copy, "GappcGains");
+}
+
+void PpcGains::Validate() const {
+  PpcGains copy = *this;
+  CheckFieldRules(copy, "PpcGains");
+}
+
+TransformedError TransformError(double y, double rho, double xi_eps) {
+  const double lim = 1.0 - xi_eps;
+  TransformedError e;
+  e.xi = std::clamp(y / rho, -lim, lim);
+  e.kappa = std::atanh(e.xi);
+  e.q = 1.0 / (1.0 - e.xi * e.xi);
+  return e;
+}
+
+double ProjectedStep(double x, double step, double bound) { return std::clamp(x + step, -bound, bound); }
+
+PrescribedPerformanceController::PrescribedPerformanceController(const GappcGains& gains, double period)
+    : Controller(period), envelope_(Envelope::kGaze), gains_(gains) {
+  gains_.Validate();
+}
+
+PrescribedPerformanceController::PrescribedPerformanceController(const PpcGains& gains, double period)
+    : Controller(period), envelope_(Envelope::kTimeOnly) {
+  gains.Validate();
+  static_cast<PrescribedPerformanceLoopGains&>(gains_) = gains;
+  gains_.event_trigger = false;
+  gains_.reset_floor = true;
+  rho1_inf_fixed_ = gains.rho1_inf;
+}
+
+void PrescribedPerformanceController::Reset() {
+  initialised_ = false;
+  t0_ = t_init_ = 0.0;
+  rho1_0_.setZero();
+  rho2_0_.setZero();
+  uhat1_.setZero();
+  uhat2_.setZero();
+  p_v_.setZero();
+  theta_v_ = psi_v_ = 0.0;
+  y1_.setZero();
+  rho1_.setZero();
+  rho1_inf_.setZero();
+  xi1_.setZero();
+  kappa1_.setZero();
+  y2_.setZero();
+  rho2_.setZero();
+  xi2_.setZero();
+  kappa2_.setZero();
+  trigger_ = q_d_ = r_d_ = 0.0;
+}
+
+void PrescribedPerformanceController::VirtualStep(const Eigen::Vector3d& p, double theta, double psi,
+                                                  const Reference& ref, Eigen::Vector3d* p_v, double* theta_v,
+                                                  double* psi_v) const {
+  const GappcGains& g = gains_;
+  const double dt = period();
+  // los angles toward eta_1d (SPEC 3.2, pursuit heading atan2(y_d - y, x_d - x))
+  const Eigen::Vector3d d = ref.position - p;
+  const double horiz = std::hypot(d.x(), d.y());
+  double psi_d = std::atan2(d.y(), d.x());
+  double theta_d = std::atan2(-d.z(), horiz);
+  if (d.norm() < g.los_tangent_distance) {
+    // safeguard: path-tangent angles when the target is too close for a meaningful LOS
+    const Eigen::Vector3d& vd = ref.velocity;
+    psi_d = std::atan2(vd.y(), vd.x());
+    theta_d = -std::atan2(vd.z(), std::hypot(vd.x(), vd.y()));
+  }
+  // attainable angles under the rate limits r_v t_1, q_v t_1
+  *psi_v = WrapPi(RateLimited(psi, psi_d, WrapPi(psi_d - psi), g.r_v * dt));
+  *theta_v = RateLimited(theta, theta_d, theta_d - theta, g.q_v * dt);
+  // one step of the virtual vehicle at surge speed u_v
+  *p_v = p + BodyToNed(*theta_v, *psi_v) * Eigen::Vector3d(g.u_v * dt, 0.0, 0.0);
+}
+
+Eigen::Vector3d PrescribedPerformanceController::RhoZero(const Eigen::Vector3d& y1,
+                                                         const Eigen::Vector3d& rho_inf) const {
+  const Eigen::Vector3d k0y = gains_.k0_rho1 * y1.cwiseAbs();
+  if (envelope_ == Envelope::kTimeOnly) return k0y.cwiseMax(rho_inf);
+  if (!gains_.reset_floor) return k0y.cwiseMax(kRhoMin);
+  return k0y.cwiseMax(rho_inf).cwiseMax(gains_.rho_d);
+}
+
+void PrescribedPerformanceController::Compute(double t, const Measurement& m, const Reference& ref, Input* tau) {
+  const GappcGains& g = gains_;
+  const double dt = period();
+  const bool first = !initialised_;
+
+  // first-loop error y_1 = R^T (eta_1_dot - eta_1d_dot + K_1 eta_1e)  (eq. 4)
+  const Eigen::Matrix3d R = BodyToNed(m.theta, m.psi);
+  const Eigen::Vector3d e = m.eta1 - ref.position;
+  y1_ = R.transpose() * (m.eta1_dot - ref.velocity + g.k1.cwiseProduct(e));
+
+  // final envelope width: gaze virtual vehicle (GAPPC) or constant (PPC)
+  if (envelope_ == Envelope::kGaze) {
+    if (first) {
+      p_v_ = m.eta1;
+      theta_v_ = m.theta;
+      psi_v_ = m.psi;
+    }
+    Eigen::Vector3d p_v;
+    double theta_v = 0.0, psi_v = 0.0;
+    if (g.virtual_vehicle == GappcGains::VirtualVehicle::kOneStep) {
+      VirtualStep(m.eta1, m.theta, m.psi, ref, &p_v, &theta_v, &psi_v);
+    } else {
+      VirtualStep(p_v_, theta_v_, psi_v_, ref, &p_v, &theta_v, &psi_v);
+      p_v_ = p_v;
+      theta_v_ = theta_v;
+      psi_v_ = psi_v;
+    }
+    // y_v = R^T { R(eta_2v) v_vir - eta_1d_dot + K_1 (eta_1v - eta_1d) }
+    const Eigen::Vector3d v_vir = BodyToNed(theta_v, psi_v) * Eigen::Vector3d(g.u_v, 0.0, 0.0);
+    const Eigen::Vector3d y_v = R.transpose() * (v_vir - ref.velocity + g.k1.cwiseProduct(p_v - ref.position));
+    rho1_inf_ = g.k_rho.cwiseProduct(y_v.cwiseAbs()).cwiseMax(g.rho_d);
+  } else {
+    rho1_inf_ = rho1_inf_fixed_;
+  }
+
+  // first-loop envelope; initialise it on the first call
+  trigger_ = 0.0;
+  if (first) {
+    t0_ = t;
+    t_init_ = t;
+    rho1_0_ = RhoZero(y1_, rho1_inf_);
+    trigger_ = 1.0;
+  }
+  for (int i = 0; i < 3; ++i) {
+    rho1_[i] = (rho1_0_[i] - rho1_inf_[i]) * std::exp(-g.l1[i] * (t - t0_)) + rho1_inf_[i];
+  }
+  // event trigger, checked before the transformation: restart all components from the floored rho_0
+  if (g.event_trigger && !first && (y1_.cwiseAbs().array() >= rho1_.array()).any()) {
+    t0_ = t;
+    rho1_0_ = RhoZero(y1_, rho1_inf_);
+    rho1_ = rho1_0_;
+    trigger_ = 1.0;
+  }
+
+  // error transformation and the first-loop laws
+  Eigen::Vector3d q1;
+  for (int i = 0; i < 3; ++i) {
+    const TransformedError te = TransformError(y1_[i], rho1_[i], g.xi_eps);
+    xi1_[i] = te.xi;
+    kappa1_[i] = te.kappa;
+    q1[i] = te.q;
+  }
+  const Eigen::Vector3d law = g.k2.cwiseProduct(q1).cwiseProduct(kappa1_);
+  const double u_s = std::max(m.u, g.u_floor);
+  const double tau1 = -law[0] - uhat1_[0];
+  r_d_ = (-law[1] - uhat1_[1]) / u_s;
+  q_d_ = (law[2] + uhat1_[2]) / u_s;
+
+  // fast dynamic compensation, discrete projection onto |uhat_1| <= d_M1
+  for (int i = 0; i < 3; ++i) {
+    uhat1_[i] = ProjectedStep(uhat1_[i], dt * g.Gamma1[i] * q1[i] * kappa1_[i], g.d_M1[i]);
+  }
+
+  // second loop: y_2 = [q - q_d, r - r_d] inside a plain exponential envelope
+  y2_ = Eigen::Vector2d(m.q - q_d_, m.r - r_d_);
+  if (first) rho2_0_ = (g.k0_rho2 * y2_.cwiseAbs()).cwiseMax(g.rho2_inf);
+  Eigen::Vector2d q2;
+  for (int i = 0; i < 2; ++i) {
+    rho2_[i] = (rho2_0_[i] - g.rho2_inf[i]) * std::exp(-g.l2[i] * (t - t_init_)) + g.rho2_inf[i];
+    const TransformedError te = TransformError(y2_[i], rho2_[i], g.xi_eps);
+    xi2_[i] = te.xi;
+    kappa2_[i] = te.kappa;
+    q2[i] = te.q;
+  }
+  const Eigen::Vector2d tau23 = -g.k3.cwiseProduct(q2).cwiseProduct(kappa2_) - uhat2_;
+  for (int i = 0; i < 2; ++i) {
+    uhat2_[i] = ProjectedStep(uhat2_[i], dt * g.Gamma2 * q2[i] * kappa2_[i], g.d_M2[i]);
+  }
+
+  // optional actuator limits (SPEC 3.5 step 6)
+  *tau = Input(tau1, tau23[0], tau23[1]);
+  if (g.saturate) {
+    (*tau)[0] = std::clamp((*tau)[0], -g.tau1_max, g.tau1_max);
+    (*tau)[1] = std::clamp((*tau)[1], -g.tau23_max, g.tau23_max);
+    (*tau)[2] = std::clamp((*tau)[2], -g.tau23_max, g.tau23_max);
+  }
+  initialised_ = true;
+}
+
+const std::vector<std::string>& PrescribedPerformanceController::signal_names() const {
+  static const std::vector<std::string> kNames{
+      "y1_1",     "y1_2",     "y1_3",     "rho1_1",     "rho1_2",     "rho1_3",     "rho1_inf_1", "rho1_inf_2",
+      "rho1_inf_3", "xi1_1",  "xi1_2",    "xi1_3",      "kappa1_1",   "kappa1_2",   "kappa1_3",   "trigger",
+      "y2_1",     "y2_2",     "rho2_1",   "rho2_2",     "xi2_1",      "xi2_2",      "kappa2_1",   "kappa2_2",
+      "uhat1_1",  "uhat1_2",  "uhat1_3",  "uhat2_1",    "uhat2_2",    "q_d",        "r_d"};
+  return kNames;
+}
+
+void PrescribedPerformanceController::GetSignals(double* out) const {
+  auto put = [&out](const auto& v) {
+    for (int i = 0; i < v.size(); ++i) *out++ = v[i];
+  };
+  put(y1_);
+  put(rho1_);
+  put(rho1_inf_);
+  put(xi1_);
+  put(kappa1_);
+  *out++ = trigger_;
+  put(y2_);
+  put(rho2_);
+  put(xi2_);
+  put(kappa2_);
+  put(uhat1_);
+  put(uhat2_);
+  *out++ = q_d_;
+  *out++ = r_d_;
+}
+
+}  // namespace auv

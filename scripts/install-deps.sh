@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages auvtune builds with (run as root on a fresh machine).
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends \
+  ca-certificates cmake ninja-build g++ make \
+  libeigen3-dev nlohmann-json3-dev libcli11-dev \
+  libgtest-dev libbenchmark-dev >/dev/null
+echo "install-deps: done"

@@ -1,0 +1,135 @@
+// Properties every controller must have, checked over the factory of all of them:
+// finite outputs on random admissible inputs, no allocation in Compute, deterministic replay.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "alloc_counter.hpp"
+#include "auv/config_io.hpp"
+#include "auv/controller.hpp"
+#include "auv/scenario.hpp"
+
+namespace auv {
+namespace {
+
+struct Sample {
+  Measurement m;
+  Reference ref;
+};
+
+// random admissible measurements and references (fixed seed, no Eigen::Random)
+std::vector<Sample> RandomSamples(unsigned seed, int n) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> pos(-60.0, 60.0), vel(-2.0, 2.0), ang(-M_PI, M_PI), pitch(-0.6, 0.6),
+      rate(-0.5, 0.5), surge(-0.5, 2.5), acc(-0.1, 0.1);
+  std::vector<Sample> out(static_cast<std::size_t>(n));
+  for (Sample& s : out) {
+    s.ref.position = Eigen::Vector3d(pos(gen), pos(gen), pos(gen));
+    const double hd = ang(gen), fp = 0.2 * pitch(gen);
+    s.ref.velocity = 1.5 * Eigen::Vector3d(std::cos(fp) * std::cos(hd), std::cos(fp) * std::sin(hd), -std::sin(fp));
+    s.ref.acceleration = Eigen::Vector3d(acc(gen), acc(gen), acc(gen));
+    s.m.eta1 = s.ref.position + 0.3 * Eigen::Vector3d(pos(gen), pos(gen), pos(gen));
+    s.m.theta = pitch(gen);
+    s.m.psi = ang(gen);
+    s.m.eta1_dot = Eigen::Vector3d(vel(gen), vel(gen), vel(gen));
+    s.m.u = surge(gen);
+    s.m.q = rate(gen);
+    s.m.r = rate(gen);
+  }
+  return out;
+}
+
+class ControllerPropertyTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    scenario_ = LoadScenario("table1");
+    instance_ = MakeController(GetParam(), "", scenario_);
+  }
+  Controller& c() { return *instance_.controller; }
+  double dt() const { return scenario_.sim.control_period; }
+
+  Scenario scenario_;
+  ControllerInstance instance_;
+};
+
+TEST_P(ControllerPropertyTest, NameMatchesFactoryName) { EXPECT_EQ(c().name(), GetParam()); }
+
+TEST_P(ControllerPropertyTest, OutputsAndSignalsStayFiniteOnRandomAdmissibleInputs) {
+  const std::vector<Sample> samples = RandomSamples(12345u, 3000);
+  std::vector<double> sig(c().signal_names().size());
+  Input tau;
+  for (int episode = 0; episode < 3; ++episode) {
+    c().Reset();
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      // a fresh start every 100 steps also exercises the initialisation call on random states
+      if (k % 100 == 0) c().Reset();
+      const Sample& s = samples[(k * static_cast<std::size_t>(episode + 1)) % samples.size()];
+      c().Compute(dt() * static_cast<double>(k % 100), s.m, s.ref, &tau);
+      ASSERT_TRUE(tau.allFinite()) << "step " << k;
+      c().GetSignals(sig.data());
+      for (std::size_t j = 0; j < sig.size(); ++j) {
+        ASSERT_TRUE(std::isfinite(sig[j])) << c().signal_names()[j] << " at step " << k;
+      }
+    }
+  }
+}
+
+TEST_P(ControllerPropertyTest, ComputeDoesNotAllocate) {
+  const std::vector<Sample> samples = RandomSamples(7u, 500);
+  std::vector<double> sig(c().signal_names().size());
+  Input tau;
+  c().Reset();
+  c().Compute(0.0, samples[0].m, samples[0].ref, &tau);  // warm-up (static signal names, etc.)
+  c().GetSignals(sig.data());
+  const long before = test::AllocationCount();
+  for (std::size_t k = 1; k < samples.size(); ++k) {
+    c().Compute(dt() * static_cast<double>(k), samples[k].m, samples[k].ref, &tau);
+    c().GetSignals(sig.data());
+  }
+  EXPECT_EQ(test::AllocationCount(), before);
+}
+
+TEST_P(ControllerPropertyTest, ResetThenSameInputsReplaysBitIdentically) {
+  const std::vector<Sample> samples = RandomSamples(99u, 800);
+  const std::size_t n_sig = c().signal_names().size();
+  auto run = [&](Controller& ctl) {
+    std::vector<double> out;
+    std::vector<double> sig(n_sig);
+    Input tau;
+    ctl.Reset();
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      ctl.Compute(dt() * static_cast<double>(k), samples[k].m, samples[k].ref, &tau);
+      ctl.GetSignals(sig.data());
+      out.insert(out.end(), tau.data(), tau.data() + 3);
+      out.insert(out.end(), sig.begin(), sig.end());
+    }
+    return out;
+  };
+  const std::vector<double> a = run(c());
+  const std::vector<double> b = run(c());
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+  // a freshly built controller behaves like a reset one
+  ControllerInstance fresh = MakeController(GetParam(), "", scenario_);
+  const std::vector<double> f = run(*fresh.controller);
+  EXPECT_EQ(std::memcmp(a.data(), f.data(), a.size() * sizeof(double)), 0);
+}
+
+TEST_P(ControllerPropertyTest, ShippedGainsFileEqualsBuiltInDefaults) {
+  // the paper controllers ship the paper's gains; the LOS-PID baseline ships its own defaults
+  const std::string file = GetParam() == "los_pid" ? "gains/los_pid.default.json" : "gains/" + GetParam() + ".paper.json";
+  const ControllerInstance from_file = MakeController(GetParam(), file, scenario_);
+  EXPECT_EQ(from_file.gains_json, instance_.gains_json);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllControllers, ControllerPropertyTest,
+                         ::testing::Values("gappc", "ppc", "dcarc", "los_pid"),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+}  // namespace
+}  // namespace auv

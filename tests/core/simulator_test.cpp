@@ -1,0 +1,122 @@
+// The closed loop: determinism, divergence as an outcome, log layout, allocation-free stepping.
+
+#include "auv/simulator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "alloc_counter.hpp"
+#include "auv/config_io.hpp"
+#include "auv/los_pid.hpp"
+
+namespace auv {
+namespace {
+
+// a controller that commands a constant input (for divergence tests)
+class ConstantController final : public Controller {
+ public:
+  ConstantController(Input tau, double period) : Controller(period), tau_(tau) {}
+  std::string name() const override { return "constant"; }
+  void Reset() override {}
+  void Compute(double, const Measurement&, const Reference&, Input* tau) override { *tau = tau_; }
+
+ private:
+  Input tau_;
+};
+
+struct Fixture {
+  Scenario sc = LoadScenario("table2");
+  Plant plant{VehicleModel(sc.vehicle), Current(sc.current)};
+  Trajectory traj{sc.trajectory};
+};
+
+TEST(SimulateTest, SameScenarioTwiceIsBitIdentical) {
+  Fixture f;
+  f.sc.sim.duration = 300.0;
+  f.sc.metrics.e_l_window = Eigen::Vector2d(200.0, 300.0);
+  SimOptions opt;
+  opt.record_log = true;
+  ControllerInstance a = MakeController("los_pid", "", f.sc);
+  ControllerInstance b = MakeController("los_pid", "", f.sc);
+  const RolloutResult ra = Simulate(f.plant, a.controller.get(), f.traj, f.sc.sim, f.sc.initial.ToState(), f.sc.metrics, opt);
+  const RolloutResult rb = Simulate(f.plant, b.controller.get(), f.traj, f.sc.sim, f.sc.initial.ToState(), f.sc.metrics, opt);
+  // the same controller object reused after Reset() too
+  const RolloutResult rc = Simulate(f.plant, a.controller.get(), f.traj, f.sc.sim, f.sc.initial.ToState(), f.sc.metrics, opt);
+  ASSERT_EQ(ra.log.data.size(), rb.log.data.size());
+  EXPECT_EQ(std::memcmp(ra.log.data.data(), rb.log.data.data(), ra.log.data.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(ra.log.data.data(), rc.log.data.data(), ra.log.data.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&ra.metrics.E_2, &rb.metrics.E_2, sizeof(double)), 0);
+}
+
+TEST(SimulateTest, LogHasHeaderAndOneRowPerControlStep) {
+  Fixture f;
+  f.sc.sim.duration = 10.0;
+  f.sc.metrics.e_l_window = Eigen::Vector2d(5.0, 10.0);
+  f.sc.metrics.e_b_window = Eigen::Vector2d(0.0, 5.0);
+  SimOptions opt;
+  opt.record_log = true;
+  ControllerInstance c = MakeController("los_pid", "", f.sc);
+  const RolloutResult r = Simulate(f.plant, c.controller.get(), f.traj, f.sc.sim, f.sc.initial.ToState(), f.sc.metrics, opt);
+  EXPECT_EQ(r.log.rows(), 1001u);  // t = 0, 0.01, ..., 10
+  const std::vector<std::string> head{"t", "x", "y", "z", "theta", "psi", "u", "v", "w", "q", "r", "tau1", "tau2",
+                                      "tau3", "x_d", "y_d", "z_d", "err_norm"};
+  for (std::size_t i = 0; i < head.size(); ++i) EXPECT_EQ(r.log.columns[i], head[i]);
+  EXPECT_EQ(r.log.columns.size(), head.size() + c.controller->signal_names().size());
+  EXPECT_DOUBLE_EQ(r.log.at(1000, 0), 10.0);
+  EXPECT_DOUBLE_EQ(r.log.at(0, r.log.column("err_norm")), 15.0);  // |[-10,-10,0] - [0,0,5]|
+  EXPECT_EQ(r.metrics.samples, 1001);
+}
+
+TEST(SimulateTest, DivergenceIsReportedAsOutcomeNotCrash) {
+  Fixture f;
+  f.sc.sim.duration = 100.0;
+  f.sc.metrics.e_l_window = Eigen::Vector2d(50.0, 100.0);
+  f.sc.metrics.e_b_window = Eigen::Vector2d(0.0, 50.0);
+  // a huge nose-up moment flips the vehicle past the pitch limit
+  ConstantController flip(Input(0.0, 5000.0, 0.0), 0.01);
+  const RolloutResult r = Simulate(f.plant, &flip, f.traj, f.sc.sim, f.sc.initial.ToState(), f.sc.metrics);
+  EXPECT_EQ(r.outcome, Outcome::kPitchLimit);
+  EXPECT_TRUE(r.diverged());
+  EXPECT_LT(r.t_end, 100.0);
+  EXPECT_FALSE(r.message.empty());
+  // a controller producing NaN stops the run at once
+  ConstantController nan(Input(std::numeric_limits<double>::quiet_NaN(), 0, 0), 0.01);
+  const RolloutResult rn = Simulate(f.plant, &nan, f.traj, f.sc.sim, f.sc.initial.ToState(), f.sc.metrics);
+  EXPECT_EQ(rn.outcome, Outcome::kNonFiniteInput);
+  // drifting away from the reference beyond the bound
+  f.sc.sim.max_error = 30.0;
+  ConstantController idle(Input::Zero(), 0.01);
+  const RolloutResult re = Simulate(f.plant, &idle, f.traj, f.sc.sim, f.sc.initial.ToState(), f.sc.metrics);
+  EXPECT_EQ(re.outcome, Outcome::kErrorBound);
+  EXPECT_GT(re.metrics.max_error, 30.0);
+}
+
+TEST(SimulateTest, LoopWithoutLogDoesNotAllocatePerStep) {
+  // allocations of a run must not grow with its length: setup only
+  Fixture f;
+  f.sc.metrics.e_l_window = Eigen::Vector2d(0.0, 1.0);
+  f.sc.metrics.e_b_window = Eigen::Vector2d(0.0, 1.0);
+  ControllerInstance c = MakeController("los_pid", "", f.sc);
+  auto count = [&](double duration) {
+    f.sc.sim.duration = duration;
+    const long before = test::AllocationCount();
+    Simulate(f.plant, c.controller.get(), f.traj, f.sc.sim, f.sc.initial.ToState(), f.sc.metrics);
+    return test::AllocationCount() - before;
+  };
+  count(1.0);  // warm-up: first-use statics
+  const long short_run = count(10.0);
+  const long long_run = count(200.0);
+  EXPECT_EQ(short_run, long_run);
+}
+
+TEST(SimulateTest, RejectsControllerWithDifferentPeriod) {
+  Fixture f;
+  ConstantController c(Input::Zero(), 0.02);
+  EXPECT_THROW(Simulate(f.plant, &c, f.traj, f.sc.sim, f.sc.initial.ToState(), f.sc.metrics), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace auv

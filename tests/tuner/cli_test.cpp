@@ -1,0 +1,137 @@
+// The real executable: exit codes, one-line errors, untouched outputs, reports that parse.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out;  // stdout and stderr together
+};
+
+Result RunAuvtune(const std::string& args) {
+  const std::string cmd = std::string(AUVTUNE_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const char* kShort = R"({"name": "short", "sim": {"duration": 20},
+  "metrics": {"e_l_window": [10, 20], "e_b_window": [0, 10]}})";
+
+TEST(CliTest, RunPrintsMetricsAndWritesParsableReportAndLog) {
+  const std::string sc = Write("short.json", kShort);
+  const std::string report = ::testing::TempDir() + "/report.json";
+  const std::string log = ::testing::TempDir() + "/log.csv";
+  const Result r = RunAuvtune("run " + sc + " --report " + report + " --log " + log + " -q");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("e_l[m]"), std::string::npos);
+  const auto j = nlohmann::json::parse(Slurp(report));
+  EXPECT_EQ(j["outcome"], "completed");
+  EXPECT_EQ(j["controller"], "los_pid");
+  EXPECT_EQ(j["scenario"]["name"], "short");
+  EXPECT_TRUE(j["metrics"]["E_2"].is_number());
+  EXPECT_TRUE(j["gains"]["kp_psi"].is_number());
+  EXPECT_GT(j["wall_time_s"].get<double>(), 0.0);
+  std::istringstream csv(Slurp(log));
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t,x,y,z,theta,psi,u,v,w,q,r,tau1,tau2,tau3,x_d,y_d,z_d,err_norm", 0), 0u);
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, 2001);
+}
+
+TEST(CliTest, EveryBadInputClassExitsTwoWithOneLineAndTouchesNoOutput) {
+  struct Case {
+    std::string name, text, expect;
+  };
+  const Case cases[] = {
+      {"malformed.json", "{\"name\": ", "malformed JSON"},
+      {"wrong_type.json", R"({"name": "x", "sim": {"duration": "2200"}})", "/sim/duration: must be a number"},
+      {"unknown.json", R"({"name": "x", "sim": {"duration": 20, "dt": 0.1}})", "/sim/dt: unknown field"},
+      {"missing.json", R"({"name": "x"})", "/sim: required field is missing"},
+      {"nonfinite.json", R"({"name": "x", "sim": {"duration": 20, "max_error": -1e999}})", "/sim/max_error: must be finite"},
+      {"negative.json", R"({"name": "x", "sim": {"duration": -20}})", "/sim/duration: must be finite and > 0 (got -20)"},
+      {"negstep.json", R"({"name": "x", "sim": {"duration": 20, "control_period": -0.01}})", "/sim/control_period"},
+      {"window.json", R"({"name": "x", "sim": {"duration": 20}, "metrics": {"e_l_window": [10, 30], "e_b_window": [0, 10]}})",
+       "/metrics/e_l_window: window must end within the run"},
+  };
+  const std::string report = ::testing::TempDir() + "/keep_report.json";
+  const std::string log = ::testing::TempDir() + "/keep_log.csv";
+  for (const Case& c : cases) {
+    std::ofstream(report) << "previous report";
+    std::ofstream(log) << "previous log";
+    const std::string path = Write(c.name, c.text);
+    const Result r = RunAuvtune("run " + path + " --report " + report + " --log " + log);
+    EXPECT_EQ(r.code, 2) << c.name << ": " << r.out;
+    EXPECT_NE(r.out.find(path), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.name << ": " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_EQ(Slurp(report), "previous report");
+    EXPECT_EQ(Slurp(log), "previous log");
+  }
+  // bad gains file and unknown controller name
+  const std::string gains = Write("bad_gains.json", R"({"controller": "los_pid", "kp_psi": -3})");
+  Result r = RunAuvtune("run table1 -g " + gains);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find(gains + ": /kp_psi: must be finite and >= 0 (got -3)"), std::string::npos) << r.out;
+  r = RunAuvtune("run table1 -c nosuch");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("nosuch"), std::string::npos);
+  r = RunAuvtune("run no_such_file.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("no_such_file.json"), std::string::npos);
+  r = RunAuvtune("run table1 --log-every 0");
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(CliTest, DivergedRunIsAnOutcomeWithExitThree) {
+  // a 1 m error bound cannot hold from a 15 m initial offset: reported, not crashed
+  const std::string sc = Write("diverge.json", R"({"name": "d", "sim": {"duration": 20, "max_error": 1},
+    "metrics": {"e_l_window": [10, 20], "e_b_window": [0, 10]}})");
+  const std::string report = ::testing::TempDir() + "/diverged.json";
+  const Result r = RunAuvtune("run " + sc + " -q --report " + report);
+  EXPECT_EQ(r.code, 3) << r.out;
+  const auto j = nlohmann::json::parse(Slurp(report));
+  EXPECT_EQ(j["outcome"], "diverged_error_bound");
+  EXPECT_TRUE(j["diverged"].get<bool>());
+}
+
+TEST(CliTest, EverySubcommandHasHelp) {
+  for (const char* sub : {"", "run", "fields"}) {
+    const Result r = RunAuvtune(std::string(sub) + " --help");
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+}  // namespace
