@@ -40,3 +40,5 @@ add_library(auv_core
 add_library(auv::core ALIAS auv_core)
 target_include_directories(auv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(auv_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json auv_warnings)
+# no errno from math functions: lets sqrt inline; results are unchanged (IEEE semantics kept)
+target_compile_options(auv_core PRIVATE -fno-math-errno)

@@ -2,12 +2,14 @@
 
 namespace auv {
 
-Measurement Measure(const State& x, const State& xdot) {
+Measurement Measure(const State& x, const State& xdot) { return Measure(x, Eigen::Vector3d(xdot.segment<3>(kX))); }
+
+Measurement Measure(const State& x, const Eigen::Vector3d& ground_velocity) {
   Measurement m;
   m.eta1 = x.segment<3>(kX);
   m.theta = x[kTheta];
   m.psi = x[kPsi];
-  m.eta1_dot = xdot.segment<3>(kX);
+  m.eta1_dot = ground_velocity;
   m.u = x[kU];
   m.q = x[kQ];
   m.r = x[kR];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "auv/error_system.hpp"
 #include "auv/state.hpp"
 
 namespace auv {
@@ -86,14 +87,10 @@ void DcarcController::Compute(double, const Measurement& m, const Reference& ref
 
   // first-loop error and sigma = beta + S_1 y_1 (SPEC 2.1)
   const Eigen::Matrix3d R = BodyToNed(m.theta, m.psi);
-  const Eigen::Vector3d e = m.eta1 - ref.position;
   const Eigen::Vector3d e_dot = m.eta1_dot - ref.velocity;
-  y1_ = R.transpose() * (e_dot + g.k1.cwiseProduct(e));
+  y1_ = FirstLoopError(R, m, ref, g.k1);
   const Eigen::Vector3d beta = R.transpose() * (ref.acceleration - g.k1.cwiseProduct(e_dot));
-  const double tt = std::tan(m.theta);
-  Eigen::Matrix3d S1;
-  S1 << 0.0, -m.r, m.q, m.r, 0.0, m.r * tt, -m.q, -m.r * tt, 0.0;
-  const Eigen::Vector3d sigma = beta + S1 * y1_;
+  const Eigen::Vector3d sigma = beta + RotationRateMatrix(m.theta, m.q, m.r) * y1_;
 
   // body components of the ground velocity stand in for the unmeasured v, w
   const Eigen::Vector3d nu_g = R.transpose() * m.eta1_dot;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "auv/angles.hpp"
+#include "auv/error_system.hpp"
 #include "auv/state.hpp"
 
 namespace auv {
@@ -18,6 +19,12 @@ double Sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 // a -> b with |step| <= limit; `err` = b - a (already wrapped for angles)
 double RateLimited(double a, double b, double err, double limit) {
   return std::abs(err) < limit ? b : a + Sign(err) * limit;
+}
+
+// body x axis in NED: R(theta, psi) [1, 0, 0]
+Eigen::Vector3d Forward(double theta, double psi) {
+  const double ct = std::cos(theta);
+  return Eigen::Vector3d(std::cos(psi) * ct, std::sin(psi) * ct, -std::sin(theta));
 }
 
 }  // namespace
@@ -85,7 +92,7 @@ void PrescribedPerformanceController::Reset() {
 
 void PrescribedPerformanceController::VirtualStep(const Eigen::Vector3d& p, double theta, double psi,
                                                   const Reference& ref, Eigen::Vector3d* p_v, double* theta_v,
-                                                  double* psi_v) const {
+                                                  double* psi_v, Eigen::Vector3d* forward) const {
   const GappcGains& g = gains_;
   const double dt = period();
   // los angles toward eta_1d (SPEC 3.2, pursuit heading atan2(y_d - y, x_d - x))
@@ -103,7 +110,8 @@ void PrescribedPerformanceController::VirtualStep(const Eigen::Vector3d& p, doub
   *psi_v = WrapPi(RateLimited(psi, psi_d, WrapPi(psi_d - psi), g.r_v * dt));
   *theta_v = RateLimited(theta, theta_d, theta_d - theta, g.q_v * dt);
   // one step of the virtual vehicle at surge speed u_v
-  *p_v = p + BodyToNed(*theta_v, *psi_v) * Eigen::Vector3d(g.u_v * dt, 0.0, 0.0);
+  *forward = Forward(*theta_v, *psi_v);
+  *p_v = p + (g.u_v * dt) * *forward;
 }
 
 Eigen::Vector3d PrescribedPerformanceController::RhoZero(const Eigen::Vector3d& y1,
@@ -121,8 +129,7 @@ void PrescribedPerformanceController::Compute(double t, const Measurement& m, co
 
   // first-loop error y_1 = R^T (eta_1_dot - eta_1d_dot + K_1 eta_1e)  (eq. 4)
   const Eigen::Matrix3d R = BodyToNed(m.theta, m.psi);
-  const Eigen::Vector3d e = m.eta1 - ref.position;
-  y1_ = R.transpose() * (m.eta1_dot - ref.velocity + g.k1.cwiseProduct(e));
+  y1_ = FirstLoopError(R, m, ref, g.k1);
 
   // final envelope width: gaze virtual vehicle (GAPPC) or constant (PPC)
   if (envelope_ == Envelope::kGaze) {
@@ -131,18 +138,18 @@ void PrescribedPerformanceController::Compute(double t, const Measurement& m, co
       theta_v_ = m.theta;
       psi_v_ = m.psi;
     }
-    Eigen::Vector3d p_v;
+    Eigen::Vector3d p_v, forward;
     double theta_v = 0.0, psi_v = 0.0;
     if (g.virtual_vehicle == GappcGains::VirtualVehicle::kOneStep) {
-      VirtualStep(m.eta1, m.theta, m.psi, ref, &p_v, &theta_v, &psi_v);
+      VirtualStep(m.eta1, m.theta, m.psi, ref, &p_v, &theta_v, &psi_v, &forward);
     } else {
-      VirtualStep(p_v_, theta_v_, psi_v_, ref, &p_v, &theta_v, &psi_v);
+      VirtualStep(p_v_, theta_v_, psi_v_, ref, &p_v, &theta_v, &psi_v, &forward);
       p_v_ = p_v;
       theta_v_ = theta_v;
       psi_v_ = psi_v;
     }
     // y_v = R^T { R(eta_2v) v_vir - eta_1d_dot + K_1 (eta_1v - eta_1d) }
-    const Eigen::Vector3d v_vir = BodyToNed(theta_v, psi_v) * Eigen::Vector3d(g.u_v, 0.0, 0.0);
+    const Eigen::Vector3d v_vir = g.u_v * forward;
     const Eigen::Vector3d y_v = R.transpose() * (v_vir - ref.velocity + g.k1.cwiseProduct(p_v - ref.position));
     rho1_inf_ = g.k_rho.cwiseProduct(y_v.cwiseAbs()).cwiseMax(g.rho_d);
   } else {

@@ -76,10 +76,9 @@ RolloutResult Simulate(const Plant& plant,
 
   controller->Reset();
   Rk4Integrator integrator;
-  State x = x0, xdot;
+  State x = x0;
   Reference ref;
   Input tau = Input::Zero();
-  const Input zero = Input::Zero();
   const long progress_every = std::max(1L, n_steps / 20);
 
   // CAUTION: hot loop
@@ -97,8 +96,7 @@ RolloutResult Simulate(const Plant& plant,
       break;
     }
     trajectory.Evaluate(t, &ref);
-    plant.CalcDerivatives(t, x, zero, &xdot);  // position rows: the ground velocity
-    const Measurement m = Measure(x, xdot);
+    const Measurement m = Measure(x, plant.GroundVelocity(t, x));
     controller->Compute(t, m, ref, &tau);
     if (!tau.allFinite()) {
       result.outcome = Outcome::kNonFiniteInput;

@@ -114,7 +114,7 @@ Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) {
       t += blend;
     }
     if (duration > blend) {
-      Phase ph{t, t + duration - blend, false, k, k, vz, vz, p, psi, {}};
+      Phase ph{t, t + duration - blend, false, k, k, vz, vz, p, psi, {}, std::sin(psi), std::cos(psi)};
       PositionHeading(ph, ph.t1, &p, &psi);
       phases_.push_back(std::move(ph));
       t += duration - blend;
@@ -125,7 +125,7 @@ Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) {
   end_time_ = t;
   // beyond the last segment its rates continue
   phases_.push_back(Phase{t, std::numeric_limits<double>::infinity(), false, k_prev, k_prev, v_prev,
-                          v_prev, p, psi, {}});
+                          v_prev, p, psi, {}, std::sin(psi), std::cos(psi)});
 }
 
 Trajectory::Rates Trajectory::RatesAt(const Phase& ph, double t) const {
@@ -189,17 +189,22 @@ void Trajectory::PositionHeading(const Phase& ph, double t, Eigen::Vector3d* p, 
     *psi = s[2];
     return;
   }
-  // steady segment in closed form: integral of cos(psi0 + w s) over [0, tau] is
-  // tau cos(psi0 + w tau / 2) sinc(w tau / 2)
+  // steady segment in closed form: x = x0 + (U_h / w)(sin psi - sin psi0), y = y0 - (U_h / w)(cos psi - cos psi0);
+  // for |w tau| small, the integral of cos(psi0 + w s) over [0, tau] is tau cos(psi0 + w tau / 2) sinc(w tau / 2)
   const double U = params_.speed;
   const double uh = std::sqrt(U * U - ph.vz0 * ph.vz0);
   const double w = uh * ph.k0;
   const double tau = t - ph.t0;
-  const double half = 0.5 * w * tau;
-  const double mid = ph.psi0 + half;
-  const double sc = tau * Sinc(half);
-  *p = ph.p0 + Eigen::Vector3d(uh * std::cos(mid) * sc, uh * std::sin(mid) * sc, ph.vz0 * tau);
   *psi = ph.psi0 + w * tau;
+  if (std::abs(w * tau) > 1e-3) {
+    const double rw = uh / w;
+    *p = ph.p0 + Eigen::Vector3d(rw * (std::sin(*psi) - ph.sin_psi0), -rw * (std::cos(*psi) - ph.cos_psi0), ph.vz0 * tau);
+  } else {
+    const double half = 0.5 * w * tau;
+    const double mid = ph.psi0 + half;
+    const double sc = tau * Sinc(half);
+    *p = ph.p0 + Eigen::Vector3d(uh * std::cos(mid) * sc, uh * std::sin(mid) * sc, ph.vz0 * tau);
+  }
 }
 
 double Trajectory::Heading(double t) const {

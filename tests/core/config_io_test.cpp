@@ -136,3 +136,19 @@ TEST(ConfigIoTest, FieldReferenceCoversEveryStruct) {
 
 }  // namespace
 }  // namespace auv
+
+namespace auv {
+namespace {
+
+TEST(ConfigIoTest, ConfigsReadmeHoldsTheGeneratedFieldReference) {
+  const std::string readme = ReadText(test::SourcePath("configs/README.md"));
+  const std::string open = "<!-- fields -->\n", close = "<!-- /fields -->";
+  const auto a = readme.find(open), b = readme.find(close);
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_EQ(readme.substr(a + open.size(), b - a - open.size()), FieldReferenceMarkdown())
+      << "regenerate the tables with: auvtune fields";
+}
+
+}  // namespace
+}  // namespace auv

@@ -126,8 +126,37 @@ TEST(CliTest, DivergedRunIsAnOutcomeWithExitThree) {
   EXPECT_TRUE(j["diverged"].get<bool>());
 }
 
+TEST(CliTest, CompareRegeneratesBothTablesAsParsableFiles) {
+  const std::string out = ::testing::TempDir() + "/compare_out";
+  fs::remove_all(out);
+  const Result r = RunAuvtune("compare --out " + out + " -q");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* table : {"table1", "table2"}) {
+    const auto j = nlohmann::json::parse(Slurp(out + "/" + table + ".json"));
+    EXPECT_EQ(j["table"], table);
+    ASSERT_EQ(j["runs"].size(), 4u);
+    for (const auto& run : j["runs"]) {
+      EXPECT_EQ(run["outcome"], "completed") << run["controller"];
+      for (const char* m : {"e_l", "e_b", "E_2", "L2_tau1", "L2_tau23"}) EXPECT_TRUE(run["metrics"][m].is_number()) << m;
+    }
+    EXPECT_EQ(j["claims"].size(), 5u);
+    for (const auto& c : j["claims"]) EXPECT_EQ(c["holds_on_paper"], true) << c["text"];
+    EXPECT_FALSE(j["improvements"].empty());
+    for (const auto& imp : j["improvements"]) {
+      // the paper's printed percentages agree with its own table to the printed precision
+      EXPECT_NEAR(imp["paper_table_percent"].get<double>(), imp["paper_printed_percent"].get<double>(), 0.05);
+    }
+    const std::string md = Slurp(out + "/" + table + ".md");
+    for (const char* row : {"| GAPPC |", "| PPC |", "| DCARC |", "| LOS-PID |"}) EXPECT_NE(md.find(row), std::string::npos);
+  }
+  // the Markdown holds no timings, so a second run reproduces it byte for byte
+  const std::string first = Slurp(out + "/table2.md");
+  ASSERT_EQ(RunAuvtune("compare --out " + out + " -q --jobs 1").code, 0);
+  EXPECT_EQ(Slurp(out + "/table2.md"), first);
+}
+
 TEST(CliTest, EverySubcommandHasHelp) {
-  for (const char* sub : {"", "run", "fields"}) {
+  for (const char* sub : {"", "run", "compare", "fields"}) {
     const Result r = RunAuvtune(std::string(sub) + " --help");
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;

@@ -24,8 +24,11 @@ struct Measurement {
   double r{0.0};                                      // rad/s, yaw rate
 };
 
-/// Builds the measurement from the true state and its derivative (noise-free sensors).
+/// Builds the measurement from the true state and its derivative (noise-free sensors); only the
+/// position rows of `xdot` (the ground velocity) are used.
 Measurement Measure(const State& x, const State& xdot);
+/// The same from the state and the ground velocity eta_1_dot.
+Measurement Measure(const State& x, const Eigen::Vector3d& ground_velocity);
 
 /// A discrete-time controller running at a fixed period with a zero-order hold on its output.
 /// Compute() is called once per control period, at t = 0, period, 2 period, ...; it may update

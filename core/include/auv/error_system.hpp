@@ -11,10 +11,15 @@ namespace auv {
 
 /// y_1 = R^T(eta_2) (eta_1_dot - eta_1d_dot + K_1 eta_1e), eta_1e = eta_1 - eta_1d (m/s).
 /// y_1 = 0 is equivalent to eta_1e_dot = -K_1 eta_1e: exponential decay of the position error.
+/// `R` must be BodyToNed(m.theta, m.psi) (passed in when the caller needs it too).
+inline Eigen::Vector3d FirstLoopError(const Eigen::Matrix3d& R,
+                                      const Measurement& m,
+                                      const Reference& ref,
+                                      const Eigen::Vector3d& k1) {
+  return R.transpose() * (m.eta1_dot - ref.velocity + k1.cwiseProduct(m.eta1 - ref.position));
+}
 inline Eigen::Vector3d FirstLoopError(const Measurement& m, const Reference& ref, const Eigen::Vector3d& k1) {
-  const Eigen::Vector3d e = m.eta1 - ref.position;
-  return BodyToNed(m.theta, m.psi).transpose() *
-         (m.eta1_dot - ref.velocity + k1.cwiseProduct(e));
+  return FirstLoopError(BodyToNed(m.theta, m.psi), m, ref, k1);
 }
 
 /// S_1 = S(omega_bar) with omega_bar = [-r tan(theta), q, r] (SPEC 2.1): R_dot = R S_1.

@@ -15,6 +15,10 @@ class Plant {
   void CalcDerivatives(double t, const State& x, const Input& tau, State* xdot) const {
     model_.CalcDerivatives(x, tau, current_.KinematicOffset(t, x), xdot);
   }
+  /// CAUTION: hot loop. Ground velocity eta_1_dot = R(theta, psi) nu_1 + c(t, x) (m/s, NED).
+  Eigen::Vector3d GroundVelocity(double t, const State& x) const {
+    return BodyToNed(x[kTheta], x[kPsi]) * x.segment<3>(kU) + current_.KinematicOffset(t, x);
+  }
   const VehicleModel& model() const { return model_; }
   const Current& current() const { return current_; }
 

@@ -173,7 +173,7 @@ class PrescribedPerformanceController final : public Controller {
  private:
   // one LOS virtual-vehicle step from the pose (p, theta, psi) toward the reference
   void VirtualStep(const Eigen::Vector3d& p, double theta, double psi, const Reference& ref,
-                   Eigen::Vector3d* p_v, double* theta_v, double* psi_v) const;
+                   Eigen::Vector3d* p_v, double* theta_v, double* psi_v, Eigen::Vector3d* forward) const;
   // rho_1,0 from y_1 and rho_1,inf (with or without the floor)
   Eigen::Vector3d RhoZero(const Eigen::Vector3d& y1, const Eigen::Vector3d& rho_inf) const;
 

@@ -100,6 +100,7 @@ class Trajectory {
     Eigen::Vector3d p0;       // m, position at t0
     double psi0;              // rad, heading at t0
     std::vector<std::array<double, 3>> nodes;  // blends: (x, y, psi) every kNodeStep from t0
+    double sin_psi0{0.0}, cos_psi0{0.0};       // of psi0, for the closed-form steady segments
   };
   struct Rates {
     double kappa, vz, vz_dot, kappa_dot;
