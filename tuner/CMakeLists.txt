@@ -1,5 +1,6 @@
 add_library(auv_tuner
     src/compare.cpp
+    src/plot.cpp
     src/report.cpp)
 add_library(auv::tuner ALIAS auv_tuner)
 target_include_directories(auv_tuner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -155,8 +155,30 @@ TEST(CliTest, CompareRegeneratesBothTablesAsParsableFiles) {
   EXPECT_EQ(Slurp(out + "/table2.md"), first);
 }
 
+TEST(CliTest, PlotDrawsTrackErrorAndInputsFromALog) {
+  const std::string sc = Write("plot_short.json", kShort);
+  const std::string log = ::testing::TempDir() + "/plot_log.csv";
+  const std::string fig = ::testing::TempDir() + "/run_fig.svg";
+  ASSERT_EQ(RunAuvtune("run " + sc + " -c gappc -q --log " + log + " --plot " + fig).code, 0);
+  const std::string from_run = Slurp(fig);
+  EXPECT_EQ(from_run.rfind("<svg", 0), 0u);
+  EXPECT_EQ(std::count(from_run.begin(), from_run.end(), '\n') > 10, true);
+  EXPECT_NE(from_run.find("horizontal track"), std::string::npos);
+  // 5 default panels with 8 series (track and reference, z and z_d, error, tau1, tau2 and tau3)
+  std::size_t lines = 0;
+  for (std::size_t p = from_run.find("<polyline"); p != std::string::npos; p = from_run.find("<polyline", p + 1)) ++lines;
+  EXPECT_EQ(lines, 8u);
+  const std::string custom = ::testing::TempDir() + "/custom.svg";
+  Result r = RunAuvtune("plot " + log + " --columns \"rho1_1,y1_1;xi1_2\" -o " + custom);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(Slurp(custom).find("rho1_1"), std::string::npos);
+  r = RunAuvtune("plot " + log + " --columns nosuch -o " + custom);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("nosuch"), std::string::npos);
+}
+
 TEST(CliTest, EverySubcommandHasHelp) {
-  for (const char* sub : {"", "run", "compare", "fields"}) {
+  for (const char* sub : {"", "run", "compare", "plot", "fields"}) {
     const Result r = RunAuvtune(std::string(sub) + " --help");
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;

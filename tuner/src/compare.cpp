@@ -72,6 +72,7 @@ CompareResult RunSuite(const Suite& suite, const CompareOptions& options) {
     std::size_t table;
     std::unique_ptr<Controller> controller;
     RunRecord record;
+    Log log;
   };
   const auto t0 = std::chrono::steady_clock::now();
   CompareResult out;
@@ -107,7 +108,11 @@ CompareResult RunSuite(const Suite& suite, const CompareOptions& options) {
         const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
         const Trajectory traj(sc.trajectory);
         const auto s0 = std::chrono::steady_clock::now();
-        const RolloutResult r = Simulate(plant, t.controller.get(), traj, sc.sim, sc.initial.ToState(), sc.metrics);
+        SimOptions sim_opt;
+        sim_opt.record_log = options.log_every > 0;
+        sim_opt.log_every = std::max(1, options.log_every);
+        RolloutResult r = Simulate(plant, t.controller.get(), traj, sc.sim, sc.initial.ToState(), sc.metrics, sim_opt);
+        t.log = std::move(r.log);
         t.record.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
         t.record.outcome = r.outcome;
         t.record.message = r.message;
@@ -132,7 +137,10 @@ CompareResult RunSuite(const Suite& suite, const CompareOptions& options) {
   }
   out.tables.resize(suite.scenarios.size());
   for (std::size_t s = 0; s < suite.scenarios.size(); ++s) out.tables[s].scenario = &suite.scenarios[s];
-  for (Task& t : tasks) out.tables[t.table].runs.push_back(std::move(t.record));
+  for (Task& t : tasks) {
+    out.tables[t.table].runs.push_back(std::move(t.record));
+    out.tables[t.table].logs.push_back(std::move(t.log));
+  }
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <string>
 
@@ -17,6 +19,7 @@
 #include "auv/scenario.hpp"
 #include "auv/simulator.hpp"
 #include "auv/tuner/compare.hpp"
+#include "auv/tuner/plot.hpp"
 #include "auv/tuner/report.hpp"
 
 namespace {
@@ -47,6 +50,7 @@ struct RunArgs {
   std::string gains;
   std::string log;
   std::string report;
+  std::string plot;
   int log_every{1};
   bool progress{false};
   bool quiet{false};
@@ -60,7 +64,7 @@ int Run(const RunArgs& a) {
 
   const Progress progress(sc.name + "/" + ci.name, a.progress || (!a.quiet && ::isatty(2)));
   auv::SimOptions opt;
-  opt.record_log = !a.log.empty();
+  opt.record_log = !a.log.empty() || !a.plot.empty();
   opt.log_every = a.log_every;
   if (progress.enabled()) opt.progress = [&progress](double f) { progress(f); };
 
@@ -82,6 +86,10 @@ int Run(const RunArgs& a) {
   rec.wall_time_s = wall;
 
   if (!a.log.empty()) auv::WriteFileAtomically(a.log, auv::LogToCsv(res.log));
+  if (!a.plot.empty()) {
+    auv::WriteFileAtomically(a.plot, auv::PlotSvg(res.log, auv::DefaultPanels(), sc.name + " / " + ci.name + " (" +
+                                                                                     auv::OutcomeName(res.outcome) + ")"));
+  }
   if (!a.report.empty()) auv::WriteFileAtomically(a.report, auv::RunReportJson(rec));
   std::cout << auv::MetricsTable({rec});
   if (res.diverged()) {
@@ -91,10 +99,37 @@ int Run(const RunArgs& a) {
   return 0;
 }
 
+struct PlotArgs {
+  std::string log;
+  std::string out;
+  std::string columns;
+  std::string title;
+};
+
+int Plot(const PlotArgs& a) {
+  std::ifstream in(a.log, std::ios::binary);
+  if (!in) throw auv::ConfigError(a.log, "", "", "cannot open log file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const auv::Log log = auv::LogFromCsv(ss.str(), a.log);
+  const auto panels = a.columns.empty() ? auv::DefaultPanels() : auv::PanelsFromSpec(a.columns);
+  std::string svg;
+  try {
+    svg = auv::PlotSvg(log, panels, a.title.empty() ? a.log : a.title);
+  } catch (const std::out_of_range& e) {
+    throw auv::ConfigError(a.log, "--columns", a.columns, e.what());
+  }
+  const std::string out = a.out.empty() ? a.log + ".svg" : a.out;
+  auv::WriteFileAtomically(out, svg);
+  std::cout << "wrote " << out << "\n";
+  return 0;
+}
+
 struct CompareArgs {
   std::string suite{"paper"};
   std::string out{"results"};
   int jobs{0};
+  bool figures{false};
   bool progress{false};
   bool quiet{false};
 };
@@ -110,6 +145,7 @@ int Compare(const CompareArgs& a) {
   const bool show = a.progress || (!a.quiet && ::isatty(2));
   auv::CompareOptions opt;
   opt.jobs = a.jobs;
+  opt.log_every = a.figures ? 20 : 0;
   if (show) {
     opt.progress = [](int done, int total) {
       std::fprintf(stderr, "\rcompare: %d/%d runs", done, total);
@@ -126,7 +162,17 @@ int Compare(const CompareArgs& a) {
     files.emplace_back(stem + ".md", auv::TableMarkdown(suite, t));
     files.emplace_back(stem + ".json", auv::TableJson(suite, t, res));
     all.insert(all.end(), t.runs.begin(), t.runs.end());
+    if (a.figures) {
+      for (std::size_t i = 0; i < t.runs.size(); ++i) {
+        const auv::RunRecord& r = t.runs[i];
+        files.emplace_back((fs::path(a.out) / "figures" / (t.scenario->table + "_" + r.controller + ".svg")).string(),
+                           auv::PlotSvg(t.logs[i], auv::DefaultPanels(),
+                                        t.scenario->table + " / " + r.controller + " (" + auv::OutcomeName(r.outcome) + ")",
+                                        1000));
+      }
+    }
   }
+  if (a.figures) fs::create_directories(fs::path(a.out) / "figures");
   for (const auto& [path, text] : files) auv::WriteFileAtomically(path, text);
   std::cout << auv::MetricsTable(all);
   std::printf("suite %s: %zu runs on %d threads in %.2f s; wrote", suite.name.c_str(), all.size(), res.jobs,
@@ -161,6 +207,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--log-every", run.log_every, "Keep one log row every N control steps")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  run_cmd->add_option("--plot", run.plot, "Write an SVG figure (track, depth, error, inputs) to this file");
   run_cmd->add_option("--report", run.report, "Write a JSON report (metrics, scenario, gains, outcome, wall time)");
   run_cmd->add_flag("--progress", run.progress, "Show progress on stderr even when it is not a terminal");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress output");
@@ -174,8 +221,17 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--jobs,-j", cmp.jobs, "Worker threads (0: one per core)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  compare_cmd->add_flag("--figures", cmp.figures, "Also write OUT/figures/TABLE_CONTROLLER.svg for every run");
   compare_cmd->add_flag("--progress", cmp.progress, "Show progress on stderr even when it is not a terminal");
   compare_cmd->add_flag("--quiet,-q", cmp.quiet, "No progress output");
+
+  PlotArgs plot;
+  CLI::App* plot_cmd = app.add_subcommand("plot", "Plot a CSV log as SVG: track, depth, error, inputs, or chosen columns");
+  plot_cmd->add_option("log", plot.log, "CSV log written by `auvtune run --log`")->required();
+  plot_cmd->add_option("--out,-o", plot.out, "SVG file (default: LOG.svg)");
+  plot_cmd->add_option("--columns", plot.columns,
+                       "Panels of columns against time: \"a,b;c\" gives two panels (e.g. \"rho1_1,y1_1;xi1_2\")");
+  plot_cmd->add_option("--title", plot.title, "Figure title");
 
   CLI::App* fields_cmd = app.add_subcommand("fields", "Print the reference of every configuration field (Markdown)");
 
@@ -189,6 +245,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return Run(run);
     if (*compare_cmd) return Compare(cmp);
+    if (*plot_cmd) return Plot(plot);
     if (*fields_cmd) {
       std::cout << auv::FieldReferenceMarkdown();
       return 0;

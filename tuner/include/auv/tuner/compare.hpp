@@ -14,6 +14,7 @@ namespace auv {
 
 struct CompareOptions {
   int jobs{0};  // worker threads; 0: one per hardware core
+  int log_every{0};  // > 0: keep a log of every run, one row every `log_every` control steps
   /// Called once per finished run with (runs done, runs total); may be empty.
   std::function<void(int, int)> progress;
 };
@@ -22,6 +23,7 @@ struct CompareOptions {
 struct TableResult {
   const SuiteScenario* scenario{nullptr};
   std::vector<RunRecord> runs;
+  std::vector<Log> logs;  // parallel to runs; empty logs unless CompareOptions::log_every > 0
   const RunRecord* Find(const std::string& controller) const;
 };
 
