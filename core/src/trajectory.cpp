@@ -102,10 +102,8 @@ Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) {
       for (int j = 0; j < n; ++j) {
         const double ta = t + j * h;
         std::array<double, 3> next;
-        for (int sub = 0; sub < 10; ++sub) {
-          Integrate(ph, ta + sub * h / 10.0, st, ta + (sub + 1) * h / 10.0, &next);
-          st = next;
-        }
+        Integrate(ph, ta, st, ta + h, &next);
+        st = next;
         ph.nodes.push_back(st);
       }
       p = Eigen::Vector3d(st[0], st[1], BlendZ(ph, t + blend));
@@ -115,7 +113,8 @@ Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) {
     }
     if (duration > blend) {
       Phase ph{t, t + duration - blend, false, k, k, vz, vz, p, psi, {}, std::sin(psi), std::cos(psi)};
-      PositionHeading(ph, ph.t1, &p, &psi);
+      double sn, cs;
+      PositionHeading(ph, ph.t1, &p, &psi, &sn, &cs);
       phases_.push_back(std::move(ph));
       t += duration - blend;
     }
@@ -177,7 +176,8 @@ const Trajectory::Phase& Trajectory::PhaseAt(double t) const {
   return phases_.back();
 }
 
-void Trajectory::PositionHeading(const Phase& ph, double t, Eigen::Vector3d* p, double* psi) const {
+void Trajectory::PositionHeading(const Phase& ph, double t, Eigen::Vector3d* p, double* psi, double* sn,
+                                 double* cs) const {
   if (ph.blend) {
     const double b = ph.t1 - ph.t0;
     const int n = static_cast<int>(ph.nodes.size()) - 1;
@@ -187,6 +187,8 @@ void Trajectory::PositionHeading(const Phase& ph, double t, Eigen::Vector3d* p, 
     Integrate(ph, ph.t0 + j * h, ph.nodes[j], t, &s);
     *p = Eigen::Vector3d(s[0], s[1], BlendZ(ph, t));
     *psi = s[2];
+    *sn = std::sin(*psi);
+    *cs = std::cos(*psi);
     return;
   }
   // steady segment in closed form: x = x0 + (U_h / w)(sin psi - sin psi0), y = y0 - (U_h / w)(cos psi - cos psi0);
@@ -196,9 +198,11 @@ void Trajectory::PositionHeading(const Phase& ph, double t, Eigen::Vector3d* p, 
   const double w = uh * ph.k0;
   const double tau = t - ph.t0;
   *psi = ph.psi0 + w * tau;
+  *sn = std::sin(*psi);
+  *cs = std::cos(*psi);
   if (std::abs(w * tau) > 1e-3) {
     const double rw = uh / w;
-    *p = ph.p0 + Eigen::Vector3d(rw * (std::sin(*psi) - ph.sin_psi0), -rw * (std::cos(*psi) - ph.cos_psi0), ph.vz0 * tau);
+    *p = ph.p0 + Eigen::Vector3d(rw * (*sn - ph.sin_psi0), -rw * (*cs - ph.cos_psi0), ph.vz0 * tau);
   } else {
     const double half = 0.5 * w * tau;
     const double mid = ph.psi0 + half;
@@ -209,21 +213,20 @@ void Trajectory::PositionHeading(const Phase& ph, double t, Eigen::Vector3d* p, 
 
 double Trajectory::Heading(double t) const {
   Eigen::Vector3d p;
-  double psi;
-  PositionHeading(PhaseAt(t), t, &p, &psi);
+  double psi, sn, cs;
+  PositionHeading(PhaseAt(t), t, &p, &psi, &sn, &cs);
   return psi;
 }
 
 void Trajectory::Evaluate(double t, Reference* ref) const {
   const Phase& ph = PhaseAt(t);
-  double psi;
-  PositionHeading(ph, t, &ref->position, &psi);
+  double psi, s, c;
+  PositionHeading(ph, t, &ref->position, &psi, &s, &c);
   const Rates r = RatesAt(ph, t);
   const double U = params_.speed;
   const double uh = std::sqrt(U * U - r.vz * r.vz);
   const double uh_dot = -r.vz * r.vz_dot / uh;
   const double psi_dot = uh * r.kappa;
-  const double c = std::cos(psi), s = std::sin(psi);
   ref->velocity = Eigen::Vector3d(uh * c, uh * s, r.vz);
   ref->acceleration = Eigen::Vector3d(uh_dot * c - uh * psi_dot * s, uh_dot * s + uh * psi_dot * c, r.vz_dot);
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "test_util.hpp"
@@ -102,6 +103,37 @@ TEST(TrajectoryTest, HalfTurnReversesHeadingExactlyAndWrapsCleanly) {
   traj.Evaluate(traj.end_time() - 1.0, &r1);
   EXPECT_NEAR(r0.velocity.dot(r1.velocity), -1.0, 1e-9);  // exactly opposite directions
   ExpectDerivativesConsistent(traj, 0.5, traj.end_time() - 0.5, 0.37);
+}
+
+TEST(TrajectoryTest, BlendMatchesAnIndependentFineIntegrationTo1e9) {
+  // SPEC 7.3 written out independently: rates g(t) = 1 - S((t - 900) / 100), RK4 at 0.1 ms from the helix state
+  const double U = 1.5, R = 50.0, Vz = 0.1;
+  auto g = [](double t) {
+    const double x = std::clamp((t - 900.0) / 100.0, 0.0, 1.0);
+    return 1.0 - x * x * x * (x * (6.0 * x - 15.0) + 10.0);
+  };
+  auto f = [&](double t, const Eigen::Vector3d& s) {  // s = (x, y, psi)
+    const double vz = Vz * g(t), uh = std::sqrt(U * U - vz * vz);
+    return Eigen::Vector3d(uh * std::cos(s[2]), uh * std::sin(s[2]), uh / R * g(t));
+  };
+  const Trajectory traj(TrajectoryParams::Paper());
+  Reference start;
+  traj.Evaluate(900.0, &start);
+  Eigen::Vector3d s(start.position.x(), start.position.y(), traj.Heading(900.0));
+  const double h = 1e-4;
+  for (int k = 0; k < 1000000; ++k) {
+    const double t = 900.0 + k * h;
+    const Eigen::Vector3d k1 = f(t, s), k2 = f(t + h / 2, s + h / 2 * k1), k3 = f(t + h / 2, s + h / 2 * k2),
+                          k4 = f(t + h, s + h * k3);
+    s += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    if ((k + 1) % 125000 == 0) {
+      Reference ref;
+      traj.Evaluate(t + h, &ref);
+      EXPECT_NEAR(ref.position.x(), s.x(), 1e-9) << "t=" << t + h;
+      EXPECT_NEAR(ref.position.y(), s.y(), 1e-9) << "t=" << t + h;
+      EXPECT_NEAR(traj.Heading(t + h), s.z(), 1e-11) << "t=" << t + h;
+    }
+  }
 }
 
 TEST(TrajectoryTest, ValidateRejectsImpossibleSegments) {

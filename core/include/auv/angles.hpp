@@ -8,7 +8,8 @@ namespace auv {
 
 /// Wraps an angle to (-pi, pi].
 inline double WrapPi(double a) {
-  a = std::remainder(a, 2.0 * M_PI);  // in [-pi, pi]
+  if (a > -M_PI && a <= M_PI) return a;  // the common case, without the division
+  a = std::remainder(a, 2.0 * M_PI);     // in [-pi, pi]
   return a <= -M_PI ? a + 2.0 * M_PI : a;
 }
 

@@ -76,8 +76,8 @@ struct TrajectoryParams {
 };
 
 /// Reference trajectory. Steady parts are evaluated in closed form; blends are integrated once at
-/// construction (RK4, 1 ms) to nodes every 10 ms and refined by one RK4 step at query time, so
-/// positions are accurate to about 1e-10 m. Velocity and acceleration are exact given the heading.
+/// construction (RK4 steps of at most 10 ms, which is Simpson's rule for this quadrature) to nodes and
+/// refined by one RK4 step at query time; positions are accurate to far below 1e-9 m. Velocity and acceleration are exact given the heading.
 class Trajectory {
  public:
   explicit Trajectory(const TrajectoryParams& params);
@@ -111,7 +111,8 @@ class Trajectory {
                  std::array<double, 3>* s_to) const;
   double BlendZ(const Phase& ph, double t) const;
   const Phase& PhaseAt(double t) const;
-  void PositionHeading(const Phase& ph, double t, Eigen::Vector3d* p, double* psi) const;
+  // position and heading at t, with sin and cos of the heading
+  void PositionHeading(const Phase& ph, double t, Eigen::Vector3d* p, double* psi, double* s, double* c) const;
 
   static constexpr double kNodeStep = 0.01;
 
