@@ -32,6 +32,7 @@ add_library(auv_core
     src/los_pid.cpp
     src/metrics.cpp
     src/prescribed_performance.cpp
+    src/scenario.cpp
     src/simulator.cpp
     src/suite.cpp
     src/trajectory.cpp

@@ -581,23 +581,6 @@ Suite ParseSuiteSource(const Source& src) {
 
 // ---------------------------------------------------------------- public API
 
-void Scenario::Validate() const {
-  vehicle.Validate();
-  if (nominal.explicit_vehicle) nominal.vehicle.Validate();
-  current.Validate();
-  trajectory.Validate();
-  sim.Validate();
-  metrics.Validate();
-  for (const auto& [w, key] : {std::pair{metrics.e_l_window, "/metrics/e_l_window"},
-                               std::pair{metrics.e_b_window, "/metrics/e_b_window"}}) {
-    if (w[1] > sim.duration + 1e-9) {
-      throw ConfigError("", key, "[" + FormatNumber(w[0]) + ", " + FormatNumber(w[1]) + "]",
-                        "window must end within the run (sim/duration = " + FormatNumber(sim.duration) + " s)",
-                        "Scenario");
-    }
-  }
-}
-
 Scenario LoadScenario(const std::string& name_or_path) {
   return ParseScenarioSource(ReadNamed(name_or_path, "scenarios"));
 }
