@@ -12,9 +12,13 @@
 #include "auv/plant.hpp"
 #include "auv/scenario.hpp"
 #include "auv/simulator.hpp"
+#include "test_util.hpp"
 
 namespace auv {
 namespace {
+
+using test::Aligned;
+using test::Signal;
 
 RolloutResult RunScenario(Controller* c, const Scenario& sc, bool log) {
   const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
@@ -29,32 +33,6 @@ std::array<std::size_t, 3> Cols(const Log& log, const std::string& base, int n =
   std::array<std::size_t, 3> c{0, 0, 0};
   for (int i = 0; i < n; ++i) c[static_cast<std::size_t>(i)] = log.column(base + "_" + std::to_string(i + 1));
   return c;
-}
-
-// on the trajectory, aligned with it: R = I, y_1 = dy exactly
-void Aligned(const Eigen::Vector3d& dy, Measurement* m, Reference* ref) {
-  ref->position = Eigen::Vector3d(10.0, -5.0, 20.0);
-  ref->velocity = Eigen::Vector3d(1.5, 0.0, 0.0);
-  ref->acceleration.setZero();
-  m->eta1 = ref->position;
-  m->theta = 0.0;
-  m->psi = 0.0;
-  m->eta1_dot = ref->velocity + dy;
-  m->u = 1.5;
-  m->q = 0.0;
-  m->r = 0.0;
-}
-
-// signal value by name after the last Compute
-double Signal(const Controller& c, const std::string& name) {
-  const auto& names = c.signal_names();
-  std::vector<double> buf(names.size());
-  c.GetSignals(buf.data());
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == name) return buf[i];
-  }
-  ADD_FAILURE() << "no signal " << name;
-  return std::nan("");
 }
 
 // checks over one logged GAPPC run with the trigger on

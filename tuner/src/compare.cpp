@@ -58,6 +58,50 @@ int RankHolds(const RankClaim& c, const std::function<double(const std::string&)
   return 1;
 }
 
+// a published improvement evaluated on the paper's table and on our runs (NaN: not computable)
+struct ImprovementRow {
+  const ImprovementClaim* claim;
+  double paper_table;  // %
+  double ours;         // %
+};
+
+// a rank claim evaluated on both (-1: not computable, 0: fails, 1: holds)
+struct ClaimRow {
+  const RankClaim* claim;
+  int paper;
+  int ours;
+};
+
+double PaperValue(const SuiteScenario& ss, const std::string& controller, const std::string& metric) {
+  const auto it = ss.paper.find(controller);
+  return it == ss.paper.end() ? NAN : PaperByName(it->second, metric);
+}
+
+double OurValue(const TableResult& table, const std::string& controller, const std::string& metric) {
+  const RunRecord* r = table.Find(controller);
+  return r ? MetricByName(r->metrics, metric) : NAN;
+}
+
+std::vector<ImprovementRow> EvaluateImprovements(const TableResult& table) {
+  const SuiteScenario& ss = *table.scenario;
+  std::vector<ImprovementRow> rows;
+  for (const ImprovementClaim& c : ss.improvements) {
+    rows.push_back({&c, Change(PaperValue(ss, c.controller, c.metric), PaperValue(ss, c.baseline, c.metric)),
+                    Change(OurValue(table, c.controller, c.metric), OurValue(table, c.baseline, c.metric))});
+  }
+  return rows;
+}
+
+std::vector<ClaimRow> EvaluateClaims(const TableResult& table) {
+  const SuiteScenario& ss = *table.scenario;
+  std::vector<ClaimRow> rows;
+  for (const RankClaim& c : ss.claims) {
+    rows.push_back({&c, RankHolds(c, [&](const std::string& n) { return PaperValue(ss, n, c.metric); }),
+                    RankHolds(c, [&](const std::string& n) { return OurValue(table, n, c.metric); })});
+  }
+  return rows;
+}
+
 }  // namespace
 
 const RunRecord* TableResult::Find(const std::string& controller) const {
@@ -173,40 +217,24 @@ std::string TableMarkdown(const Suite& suite, const TableResult& table) {
     md += "Relative change (value − baseline) / baseline. *Printed*: as stated in the paper's text; "
           "*paper table*: recomputed from the paper's own table; *ours*: recomputed on our numbers.\n\n";
     md += "| comparison | metric | printed | paper table | ours |\n|---|---|---:|---:|---:|\n";
-    for (const ImprovementClaim& c : ss.improvements) {
-      const auto pc = ss.paper.find(c.controller), pb = ss.paper.find(c.baseline);
-      const double paper = (pc != ss.paper.end() && pb != ss.paper.end())
-                               ? Change(PaperByName(pc->second, c.metric), PaperByName(pb->second, c.metric))
-                               : NAN;
-      const RunRecord* rc = table.Find(c.controller);
-      const RunRecord* rb = table.Find(c.baseline);
-      const double ours = (rc && rb) ? Change(MetricByName(rc->metrics, c.metric), MetricByName(rb->metrics, c.metric))
-                                     : NAN;
+    for (const ImprovementRow& row : EvaluateImprovements(table)) {
+      const ImprovementClaim& c = *row.claim;
       md += "| " + DisplayName(c.controller) + " vs " + DisplayName(c.baseline) + " | " + c.metric + " | " +
-            Percent(c.paper_percent) + " | " + Percent(paper) + " | " + Percent(ours) + " |\n";
+            Percent(c.paper_percent) + " | " + Percent(row.paper_table) + " | " + Percent(row.ours) + " |\n";
     }
   }
   if (!ss.claims.empty()) {
     md += "\n## The paper's qualitative claims\n\n";
     md += "Each claim compares the paper's three controllers only.\n\n";
     md += "| claim | holds on the paper's numbers | holds on ours | our values |\n|---|---|---|---|\n";
-    for (const RankClaim& c : ss.claims) {
-      const int paper = RankHolds(c, [&](const std::string& n) {
-        const auto it = ss.paper.find(n);
-        return it == ss.paper.end() ? NAN : PaperByName(it->second, c.metric);
-      });
-      const int ours = RankHolds(c, [&](const std::string& n) {
-        const RunRecord* r = table.Find(n);
-        return r ? MetricByName(r->metrics, c.metric) : NAN;
-      });
+    auto word = [](int h) { return h < 0 ? std::string("n/a") : h ? std::string("yes") : std::string("**no**"); };
+    for (const ClaimRow& row : EvaluateClaims(table)) {
+      const RankClaim& c = *row.claim;
       std::string values;
       for (const std::string& n : c.among) {
-        const RunRecord* r = table.Find(n);
-        values += (values.empty() ? "" : ", ") + DisplayName(n) + " " +
-                  (r ? Fmt(MetricByName(r->metrics, c.metric), 4) : "–");
+        values += (values.empty() ? "" : ", ") + DisplayName(n) + " " + Fmt(OurValue(table, n, c.metric), 4);
       }
-      auto word = [](int h) { return h < 0 ? std::string("n/a") : h ? std::string("yes") : std::string("**no**"); };
-      md += "| " + c.text + " | " + word(paper) + " | " + word(ours) + " | " + values + " |\n";
+      md += "| " + c.text + " | " + word(row.paper) + " | " + word(row.ours) + " | " + values + " |\n";
     }
   }
   return md;
@@ -237,34 +265,26 @@ std::string TableJson(const Suite& suite, const TableResult& table, const Compar
   j["paper"] = paper_values;
   auto num = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
   j["improvements"] = json::array();
-  for (const ImprovementClaim& c : ss.improvements) {
-    const auto pc = ss.paper.find(c.controller), pb = ss.paper.find(c.baseline);
-    const RunRecord* rc = table.Find(c.controller);
-    const RunRecord* rb = table.Find(c.baseline);
-    j["improvements"].push_back(
-        {{"controller", c.controller}, {"baseline", c.baseline}, {"metric", c.metric},
-         {"paper_printed_percent", c.paper_percent},
-         {"paper_table_percent",
-          num(pc != ss.paper.end() && pb != ss.paper.end()
-                  ? Change(PaperByName(pc->second, c.metric), PaperByName(pb->second, c.metric))
-                  : NAN)},
-         {"ours_percent",
-          num(rc && rb ? Change(MetricByName(rc->metrics, c.metric), MetricByName(rb->metrics, c.metric)) : NAN)}});
+  for (const ImprovementRow& row : EvaluateImprovements(table)) {
+    const ImprovementClaim& c = *row.claim;
+    j["improvements"].push_back({{"controller", c.controller},
+                                 {"baseline", c.baseline},
+                                 {"metric", c.metric},
+                                 {"paper_printed_percent", c.paper_percent},
+                                 {"paper_table_percent", num(row.paper_table)},
+                                 {"ours_percent", num(row.ours)}});
   }
+  auto tri = [](int h) { return h < 0 ? json(nullptr) : json(h == 1); };
   j["claims"] = json::array();
-  for (const RankClaim& c : ss.claims) {
-    const int paper = RankHolds(c, [&](const std::string& n) {
-      const auto it = ss.paper.find(n);
-      return it == ss.paper.end() ? NAN : PaperByName(it->second, c.metric);
-    });
-    const int ours = RankHolds(c, [&](const std::string& n) {
-      const RunRecord* r = table.Find(n);
-      return r ? MetricByName(r->metrics, c.metric) : NAN;
-    });
-    auto tri = [](int h) { return h < 0 ? json(nullptr) : json(h == 1); };
-    j["claims"].push_back({{"text", c.text}, {"controller", c.controller}, {"metric", c.metric},
-                           {"rank", c.highest ? "highest" : "lowest"}, {"among", c.among},
-                           {"holds_on_paper", tri(paper)}, {"holds_on_ours", tri(ours)}});
+  for (const ClaimRow& row : EvaluateClaims(table)) {
+    const RankClaim& c = *row.claim;
+    j["claims"].push_back({{"text", c.text},
+                           {"controller", c.controller},
+                           {"metric", c.metric},
+                           {"rank", c.highest ? "highest" : "lowest"},
+                           {"among", c.among},
+                           {"holds_on_paper", tri(row.paper)},
+                           {"holds_on_ours", tri(row.ours)}});
   }
   j["suite_wall_time_s"] = all.wall_time_s;
   j["jobs"] = all.jobs;
