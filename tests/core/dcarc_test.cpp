@@ -45,7 +45,7 @@ TEST(DcarcTest, InitialEstimatesComeFromTheNominalModel) {
   const DcarcParameters th = c.estimates();
   EXPECT_DOUBLE_EQ(th.th11[0], 1.2 * plant.m11);
   EXPECT_DOUBLE_EQ(th.th11[3], 1.2 * plant.Xu);
-  EXPECT_DOUBLE_EQ(th.th21[3], nominal.restoring());  // z_G, z_B and W are all scaled: 1.44 x
+  EXPECT_DOUBLE_EQ(th.th21[3], 1.2 * VehicleParams{}.restoring());  // W, B scaled; z_G, z_B kept: 1.2 x
   EXPECT_DOUBLE_EQ(th.th22[3], 1.2 * plant.m66);
   // the ratio parameters of rows 12 and 13 are invariant to a uniform scaling (SPEC 5)
   const DcarcParameters truth = DcarcParameters::FromVehicle(plant);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "auv/config_io.hpp"
@@ -35,15 +36,22 @@ std::array<std::size_t, 3> Cols(const Log& log, const std::string& base, int n =
   return c;
 }
 
-// checks over one logged GAPPC run with the trigger on
+// checks over one logged GAPPC run with the trigger on. The envelope is recomputed independently
+// from the logged rho_inf: between triggers rho must follow (rho_0 - rho_inf(t)) e^{-l (t - t_0)} + rho_inf(t);
+// a trigger must happen exactly when that pre-reset envelope is violated, and restart all components
+// from the floored rho_0.
 void CheckGappcLog(const RolloutResult& res, const GappcGains& g, const std::string& label) {
   const Log& log = res.log;
   ASSERT_GT(log.rows(), 1000u) << label;
   const auto y = Cols(log, "y1"), rho = Cols(log, "rho1"), rinf = Cols(log, "rho1_inf"), uh = Cols(log, "uhat1");
   const auto uh2 = Cols(log, "uhat2", 2);
   const std::size_t trig = log.column("trigger");
-  long resets = 0, envelope_failures = 0, reset_failures = 0, projection_failures = 0;
+  long resets = 0, envelope_failures = 0, law_failures = 0, reset_failures = 0, spurious = 0, missed = 0,
+       projection_failures = 0;
+  double t0 = 0.0;
+  Eigen::Vector3d rho0 = Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < log.rows(); ++k) {
+    const double t = log.at(k, 0);
     for (std::size_t i = 0; i < 3; ++i) {
       if (!(std::abs(log.at(k, y[i])) < log.at(k, rho[i]))) ++envelope_failures;
       if (std::abs(log.at(k, uh[i])) > g.d_M1[static_cast<int>(i)]) ++projection_failures;
@@ -51,20 +59,38 @@ void CheckGappcLog(const RolloutResult& res, const GappcGains& g, const std::str
     for (std::size_t i = 0; i < 2; ++i) {
       if (std::abs(log.at(k, uh2[i])) > g.d_M2[static_cast<int>(i)]) ++projection_failures;
     }
-    if (log.at(k, trig) == 1.0) {
+    // the envelope the previous reset prescribes for this step
+    bool violated = false;
+    Eigen::Vector3d pre;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const int ii = static_cast<int>(i);
+      pre[ii] = (rho0[ii] - log.at(k, rinf[i])) * std::exp(-g.l1[ii] * (t - t0)) + log.at(k, rinf[i]);
+      if (std::abs(log.at(k, y[i])) >= pre[ii]) violated = true;
+    }
+    const bool fired = log.at(k, trig) == 1.0;
+    if (k > 0 && fired && !violated) ++spurious;
+    if (k > 0 && !fired && violated) ++missed;
+    if (fired) {
       ++resets;
-      // every component restarts from the floored rho_0, so the violator sits at xi = 1/k0
+      t0 = t;
       for (std::size_t i = 0; i < 3; ++i) {
-        const double rho0 =
-            std::max({g.k0_rho1 * std::abs(log.at(k, y[i])), log.at(k, rinf[i]), g.rho_d});
-        if (std::abs(log.at(k, rho[i]) - rho0) > 1e-12 * rho0) ++reset_failures;
+        rho0[static_cast<int>(i)] = std::max({g.k0_rho1 * std::abs(log.at(k, y[i])), log.at(k, rinf[i]), g.rho_d});
+        if (std::abs(log.at(k, rho[i]) - rho0[static_cast<int>(i)]) > 1e-12 * rho0[static_cast<int>(i)]) ++reset_failures;
+      }
+    } else {
+      for (std::size_t i = 0; i < 3; ++i) {
+        if (std::abs(log.at(k, rho[i]) - pre[static_cast<int>(i)]) > 1e-9 * pre[static_cast<int>(i)]) ++law_failures;
       }
     }
   }
   EXPECT_EQ(envelope_failures, 0) << label;
+  EXPECT_EQ(law_failures, 0) << label;
   EXPECT_EQ(reset_failures, 0) << label;
+  EXPECT_EQ(spurious, 0) << label;
+  EXPECT_EQ(missed, 0) << label;
   EXPECT_EQ(projection_failures, 0) << label;
   EXPECT_GE(resets, 1) << label;  // the initialisation call at least
+  std::printf("[ info     ] %s: %ld envelope resets after t = 0\n", label.c_str(), resets - 1);
 }
 
 TEST(GappcTest, ErrorStaysInsideEventTriggeredEnvelopeOnPaperScenarios) {
@@ -287,6 +313,35 @@ TEST(PrescribedPerformanceTest, GappcAndPpcTrackBothPaperScenarios) {
       EXPECT_FALSE(res.diverged()) << name << "/" << c->name() << ": " << res.message;
       EXPECT_LT(res.metrics.e_l, 0.5) << name << "/" << c->name();
       EXPECT_LT(res.metrics.e_b, 0.5) << name << "/" << c->name();
+    }
+  }
+}
+
+TEST(PrescribedPerformanceTest, PositionErrorObeysTheBoundTheEnvelopeImplies) {
+  // with K_1 = I, eta_1e_dot = -eta_1e + R y_1 and |y_1i| < rho_1i, so
+  // |eta_1e(t)| <= e^{-t} |eta_1e(0)| + int_0^t e^{-(t-s)} |rho_1(s)| ds: the prescribed performance guarantee
+  for (const char* name : {"table1", "table2"}) {
+    const Scenario sc = LoadScenario(name);
+    PrescribedPerformanceController gappc(GappcGains{}, sc.sim.control_period);
+    PrescribedPerformanceController ppc(PpcGains{}, sc.sim.control_period);
+    for (Controller* c : {static_cast<Controller*>(&gappc), static_cast<Controller*>(&ppc)}) {
+      const RolloutResult res = RunScenario(c, sc, true);
+      ASSERT_FALSE(res.diverged()) << res.message;
+      const Log& log = res.log;
+      const auto rho = Cols(log, "rho1");
+      const std::size_t err = log.column("err_norm");
+      auto rho_norm = [&](std::size_t k) {
+        return std::sqrt(std::pow(log.at(k, rho[0]), 2) + std::pow(log.at(k, rho[1]), 2) + std::pow(log.at(k, rho[2]), 2));
+      };
+      const double decay = std::exp(-sc.sim.control_period);
+      double bound = log.at(0, err);
+      long violations = 0;
+      for (std::size_t k = 0; k + 1 < log.rows(); ++k) {
+        // the envelope over [t_k, t_k+1] is bounded by the larger end value (it varies slowly)
+        bound = decay * bound + (1.0 - decay) * std::max(rho_norm(k), rho_norm(k + 1));
+        if (log.at(k + 1, err) > 1.02 * bound + 1e-9) ++violations;
+      }
+      EXPECT_EQ(violations, 0) << name << "/" << c->name();
     }
   }
 }
