@@ -40,6 +40,7 @@ const char* FindEmbedded(const std::string& rel) {
 bool IsEmbedded(const std::string& p) { return p.rfind(kEmbeddedPrefix, 0) == 0; }
 
 Source ReadDisk(const std::string& path) {
+  if (fs::is_directory(path)) throw ConfigError(path, "", "", "is a folder, not a config file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, "", "", "cannot open file");
   std::ostringstream ss;
@@ -54,14 +55,30 @@ Source ReadEmbedded(const std::string& rel_in) {
   return Source{kEmbeddedPrefix + rel, kEmbeddedPrefix + fs::path(rel).parent_path().generic_string(), text};
 }
 
-// resolves `ref` against the folder of the referring file, in the same store
-Source ReadRelative(const std::string& base_dir, const std::string& ref) {
-  if (IsEmbedded(base_dir)) {
-    const std::string dir = base_dir.substr(std::string(kEmbeddedPrefix).size());
-    return ReadEmbedded((fs::path(dir) / ref).generic_string());
+// resolves `ref` (found at `json_path` of `from`) against the folder of the referring file, in the
+// same store; a missing target is reported at the reference
+Source ReadReference(const Source& from, const std::string& json_path, const std::string& ref) {
+  if (IsEmbedded(from.base_dir)) {
+    const std::string dir = from.base_dir.substr(std::string(kEmbeddedPrefix).size());
+    const std::string rel = (fs::path(dir) / ref).lexically_normal().generic_string();
+    if (!FindEmbedded(rel)) {
+      throw ConfigError(from.display, json_path, "\"" + ref + "\"", std::string("no embedded config ") + kEmbeddedPrefix + rel);
+    }
+    return ReadEmbedded(rel);
   }
-  const fs::path p = fs::path(ref).is_absolute() ? fs::path(ref) : fs::path(base_dir) / ref;
-  return ReadDisk(p.lexically_normal().string());
+  const fs::path p = (fs::path(ref).is_absolute() ? fs::path(ref) : fs::path(from.base_dir) / ref).lexically_normal();
+  if (!fs::is_regular_file(p)) {
+    throw ConfigError(from.display, json_path, "\"" + ref + "\"", "cannot open the referenced file " + p.string());
+  }
+  return ReadDisk(p.string());
+}
+
+// a file given on the command line: on disk, or (when no such file exists) an embedded config
+Source ReadFileOrEmbedded(const std::string& path) {
+  if (IsEmbedded(path)) return ReadEmbedded(path.substr(std::string(kEmbeddedPrefix).size()));
+  if (fs::exists(path)) return ReadDisk(path);
+  if (FindEmbedded(fs::path(path).lexically_normal().generic_string())) return ReadEmbedded(path);
+  throw ConfigError(path, "", "", "cannot open file (no such file, and no embedded config of that name)");
 }
 
 // JSON path of the first string equal to `needle` in j ("" if none)
@@ -87,9 +104,57 @@ bool FindString(const json& j, const std::string& needle, std::string* path) {
   return false;
 }
 
+// the JSON path of the element the parser is on, and duplicate-key detection (nlohmann keeps the last)
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(std::string file) : file_(std::move(file)) {}
+  bool operator()(int, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start:
+        Element();
+        frames_.push_back(Frame{event == E::object_start, {}, "", -1});
+        break;
+      case E::object_end:
+      case E::array_end:
+        frames_.pop_back();
+        break;
+      case E::key: {
+        Frame& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second) throw ConfigError(file_, Path(), "\"" + f.key + "\"", "duplicate key");
+        break;
+      }
+      case E::value:
+        Element();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::string key;
+    long index;
+  };
+  void Element() {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+  }
+  std::string Path() const {
+    std::string p;
+    for (const Frame& f : frames_) p += "/" + (f.object ? f.key : std::to_string(f.index));
+    return p;
+  }
+  std::string file_;
+  std::vector<Frame> frames_;
+};
+
 json Parse(const Source& src) {
   try {
-    return json::parse(src.text);
+    return json::parse(src.text, DuplicateKeyCheck(src.display));
   } catch (const json::out_of_range& e) {
     // a number literal beyond the range of a double (e.g. 1e999): locate it by re-parsing with a marker
     const std::string what = e.what();
@@ -192,8 +257,9 @@ class Reader {
     }
     throw Error(name, Shown(*v), "must be one of " + options);
   }
-  std::string String(const char* name, const std::string& fallback) {
-    const json* v = Take(name, !required_.count(name));
+  // optional: absent is fine even when the reader requires all fields
+  std::string String(const char* name, const std::string& fallback, bool optional = false) {
+    const json* v = Take(name, optional);
     if (!v) return fallback;
     if (!v->is_string()) throw Error(name, Shown(*v), "must be a string");
     return v->get<std::string>();
@@ -318,8 +384,8 @@ std::string DocTable(const std::string& title, const std::string& intro, S s) {
 VehicleParams ReadVehicleObject(const json& obj, const std::string& file, const std::string& path) {
   VehicleParams p;
   Reader r(obj, file, path, true);
-  r.String("name", "");
-  r.String("description", "");
+  r.String("name", "", true);
+  r.String("description", "", true);
   p.VisitFields(r);
   r.Finish();
   try {
@@ -333,7 +399,7 @@ VehicleParams ReadVehicleObject(const json& obj, const std::string& file, const 
 // a vehicle given inline (object) or as a path to a vehicle file (string)
 VehicleParams ReadVehicleRef(const json& v, const Source& src, const std::string& path) {
   if (v.is_string()) {
-    const Source ref = ReadRelative(src.base_dir, v.get<std::string>());
+    const Source ref = ReadReference(src, path, v.get<std::string>());
     return ReadVehicleObject(Parse(ref), ref.display, "");
   }
   if (v.is_object()) return ReadVehicleObject(v, src.display, path);
@@ -414,9 +480,7 @@ Scenario ParseScenarioSource(const Source& src) {
 template <class G>
 std::string ReadGains(const std::string& name, const std::string& path, G* gains) {
   if (path.empty()) return "defaults";
-  const Source src = IsEmbedded(path) ? ReadEmbedded(path.substr(std::string(kEmbeddedPrefix).size()))
-                     : fs::exists(path) ? ReadDisk(path)
-                                        : ReadEmbedded(path);
+  const Source src = ReadFileOrEmbedded(path);
   const json j = Parse(src);
   Reader r(j, src.display, "", false, {"controller"});
   const std::string ctrl = r.String("controller", "");
@@ -499,7 +563,13 @@ Suite ParseSuiteSource(const Source& src) {
       throw cr.Error("name", "\"" + c.name + "\"", "must be a known controller");
     }
     const std::string gains = cr.String("gains", "");
-    if (!gains.empty()) c.gains_path = ResolvedPath(src, gains);
+    if (!gains.empty()) {
+      ReadReference(src, at + "/gains", gains);  // exists, or fails here naming the suite
+      c.gains_path = ResolvedPath(src, gains);
+    }
+    for (const SuiteController& prev : suite.controllers) {
+      if (prev.name == c.name) throw cr.Error("name", "\"" + c.name + "\"", "controller listed twice in the suite");
+    }
     cr.Finish();
     suite.controllers.push_back(c);
   }
@@ -510,18 +580,26 @@ Suite ParseSuiteSource(const Source& src) {
     Reader sr((*ss)[i], src.display, at, false, {"table", "scenario"});
     SuiteScenario s;
     s.table = sr.String("table", "");
-    if (s.table.empty() || s.table.find_first_of("/\\ ") != std::string::npos) {
-      throw sr.Error("table", "\"" + s.table + "\"", "must be a non-empty file-name stem");
+    const bool stem_ok = !s.table.empty() && std::all_of(s.table.begin(), s.table.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+    });
+    if (!stem_ok) throw sr.Error("table", "\"" + s.table + "\"", "must match [A-Za-z0-9_-]+ (it names the output files)");
+    for (const SuiteScenario& prev : suite.scenarios) {
+      if (prev.table == s.table) throw sr.Error("table", "\"" + s.table + "\"", "table name used twice in the suite");
     }
     s.title = sr.String("title", s.table);
-    const Source scen = ReadRelative(src.base_dir, sr.String("scenario", ""));
+    const Source scen = ReadReference(src, at + "/scenario", sr.String("scenario", ""));
     s.scenario = ParseScenarioSource(scen);
+    auto check_controller = [&](const Reader& rr, const char* field, const std::string& n) {
+      for (const SuiteController& c : suite.controllers) {
+        if (c.name == n) return;
+      }
+      throw rr.Error(field, "\"" + n + "\"", "must name a controller of this suite");
+    };
     if (const json* p = sr.Take("paper")) {
       Reader pr(*p, src.display, at + "/paper", false);
       for (auto it = p->begin(); it != p->end(); ++it) {
-        if (std::find(known.begin(), known.end(), it.key()) == known.end()) {
-          throw pr.Error(it.key(), Shown(it.value()), "must be a known controller");
-        }
+        check_controller(pr, it.key().c_str(), it.key());
         PaperRow row;
         Reader rr(it.value(), src.display, at + "/paper/" + it.key(), true);
         rr.Field("e_l", &row.e_l, NonNegative(), "", "");
@@ -547,6 +625,8 @@ Suite ParseSuiteSource(const Source& src) {
         c.controller = ir.String("controller", "");
         c.baseline = ir.String("baseline", "");
         c.metric = ir.String("metric", "");
+        check_controller(ir, "controller", c.controller);
+        check_controller(ir, "baseline", c.baseline);
         check_metric(ir, c.metric);
         ir.Field("paper_percent", &c.paper_percent, AnyFinite(), "%", "");
         ir.Finish();
@@ -566,6 +646,11 @@ Suite ParseSuiteSource(const Source& src) {
         if (rank != "lowest" && rank != "highest") throw ir.Error("rank", "\"" + rank + "\"", "must be \"lowest\" or \"highest\"");
         c.highest = rank == "highest";
         c.among = ReadStringList(*ir.Take("among"), ir, "among");
+        check_controller(ir, "controller", c.controller);
+        for (const std::string& n : c.among) check_controller(ir, "among", n);
+        if (std::find(c.among.begin(), c.among.end(), c.controller) == c.among.end()) {
+          throw ir.Error("among", Shown((*cl)[k]["among"]), "must include the claim's controller");
+        }
         ir.Finish();
         s.claims.push_back(c);
       }
@@ -574,6 +659,8 @@ Suite ParseSuiteSource(const Source& src) {
     suite.scenarios.push_back(std::move(s));
   }
   r.Finish();
+  // every gains file is read and validated now, before any run or output
+  for (const SuiteController& c : suite.controllers) MakeController(c.name, c.gains_path, suite.scenarios.front().scenario);
   return suite;
 }
 
@@ -590,7 +677,7 @@ Scenario ParseScenario(const std::string& text, const std::string& display_name,
 }
 
 VehicleParams LoadVehicle(const std::string& path) {
-  const Source src = fs::exists(path) ? ReadDisk(path) : ReadEmbedded(path);
+  const Source src = ReadFileOrEmbedded(path);
   return ReadVehicleObject(Parse(src), src.display, "");
 }
 

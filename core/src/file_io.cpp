@@ -1,5 +1,7 @@
 #include "auv/file_io.hpp"
 
+#include <algorithm>
+
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -56,7 +58,7 @@ Log LogFromCsv(const std::string& text, const std::string& display_name) {
   Log log;
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(display_name + ": empty log (no header row)");
+  if (!std::getline(in, line)) throw ConfigError(display_name, "line 1", "", "a log needs a header row");
   {
     std::stringstream ss(line);
     std::string col;
@@ -74,8 +76,8 @@ Log LogFromCsv(const std::string& text, const std::string& display_name) {
       double v = 0;
       const auto res = std::from_chars(p, comma, v);
       if (res.ec != std::errc() || res.ptr != comma) {
-        throw std::runtime_error(display_name + ": line " + std::to_string(lineno) + ": cell " +
-                                 std::to_string(count + 1) + " is not a number");
+        throw ConfigError(display_name, "line " + std::to_string(lineno) + ", column " + std::to_string(count + 1),
+                          "\"" + std::string(p, comma) + "\"", "every cell must be a number");
       }
       log.data.push_back(v);
       ++count;
@@ -83,8 +85,8 @@ Log LogFromCsv(const std::string& text, const std::string& display_name) {
       if (comma == end) break;
     }
     if (count != log.columns.size()) {
-      throw std::runtime_error(display_name + ": line " + std::to_string(lineno) + ": " + std::to_string(count) +
-                               " cells, header has " + std::to_string(log.columns.size()));
+      throw ConfigError(display_name, "line " + std::to_string(lineno), std::to_string(count) + " cells",
+                        "every row must have as many cells as the header (" + std::to_string(log.columns.size()) + ")");
     }
   }
   return log;

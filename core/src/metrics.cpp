@@ -54,7 +54,7 @@ Metrics MetricsAccumulator::Result() const {
   m.L2_tau23 = std::sqrt(sum_tau23_ / n);
   m.max_error = max_e_;
   m.final_error = last_e_;
-  // settled at the sample after the last excursion; never settled if the last sample is outside
+  // settling time: the last sample outside the band; never settled if the last sample is outside
   if (!any_outside_) {
     m.settling_time = first_t_;
   } else if (last_e_ > config_.settle_band) {

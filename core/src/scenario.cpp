@@ -1,5 +1,7 @@
 #include "auv/scenario.hpp"
 
+#include <cmath>
+
 namespace auv {
 
 void Scenario::Validate() const {
@@ -9,6 +11,10 @@ void Scenario::Validate() const {
   trajectory.Validate();
   sim.Validate();
   metrics.Validate();
+  if (!(std::abs(initial.theta_deg) < sim.max_pitch_deg)) {
+    throw ConfigError("", "/initial_state/theta_deg", FormatNumber(initial.theta_deg),
+                      "|theta(0)| must be below sim/max_pitch_deg = " + FormatNumber(sim.max_pitch_deg), "Scenario");
+  }
   for (const auto& [w, key] : {std::pair{metrics.e_l_window, "/metrics/e_l_window"},
                                std::pair{metrics.e_b_window, "/metrics/e_b_window"}}) {
     if (w[1] > sim.duration + 1e-9) {

@@ -15,6 +15,10 @@ void SimConfig::Validate() const {
                       "must be >= control_period = " + FormatNumber(control_period), "SimConfig");
   }
   const double n = duration / control_period;
+  if (!(n <= 1e9)) {
+    throw ConfigError("", "/duration", FormatNumber(duration),
+                      "must be at most 1e9 control periods (" + FormatNumber(control_period) + " s)", "SimConfig");
+  }
   if (std::abs(n - std::round(n)) > 1e-6 * n) {
     throw ConfigError("", "/duration", FormatNumber(duration),
                       "must be a whole number of control periods (" + FormatNumber(control_period) + " s)", "SimConfig");

@@ -38,7 +38,10 @@ void VehicleParams::Validate() const {
   }
 }
 
-VehicleModel::VehicleModel(const VehicleParams& params) : params_(params) { params_.Validate(); }
+VehicleModel::VehicleModel(const VehicleParams& params)
+    : params_(params), pitch_munk_sign_(params.pitch_munk == VehicleParams::PitchMunk::kKirchhoff ? 1.0 : -1.0) {
+  params_.Validate();
+}
 
 void VehicleModel::CalcDerivatives(const State& x,
                                    const Input& tau,

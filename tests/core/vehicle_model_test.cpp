@@ -93,6 +93,20 @@ TEST(VehicleModelTest, DragDissipatesAndCoriolisDoesNoWork) {
   }
 }
 
+TEST(VehicleModelTest, MatlabPitchMunkSignDoesWorkWhileKirchhoffDoesNot) {
+  // the alternative sign of SPEC 9 #27 makes the added-mass terms inject power 2 (m33 - m11) u w q
+  VehicleParams p;
+  p.pitch_munk = VehicleParams::PitchMunk::kMatlab;
+  const VehicleModel matlab(p), kirchhoff{VehicleParams{}};
+  State x = MakeState(0.0, 0.0, 1.5, 0.0, 0.2, 0.1, 0.0);
+  State da, db;
+  matlab.CalcDerivatives(x, Input::Zero(), Eigen::Vector3d::Zero(), &da);
+  kirchhoff.CalcDerivatives(x, Input::Zero(), Eigen::Vector3d::Zero(), &db);
+  EXPECT_NEAR(p.m55 * (da[kQ] - db[kQ]), -2.0 * (p.m33 - p.m11) * 1.5 * 0.2, 1e-12);
+  EXPECT_EQ(da.head<8>(), db.head<8>());  // only the pitch-rate row differs
+  EXPECT_EQ(da[kR], db[kR]);
+}
+
 TEST(VehicleModelTest, TotalEnergyWithRestoringPotentialNeverIncreases) {
   // E = T + (z_G W - z_B B)(1 - cos theta) is non-increasing under zero input
   const Plant plant = StillWater();

@@ -44,6 +44,17 @@ class Progress {
   bool enabled_;
 };
 
+// an output path must be in an existing folder: checked before any work is done
+void CheckOutputPath(const std::string& option, const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path.empty()) return;
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent)) {
+    throw auv::ConfigError("", option, path, "the output folder " + parent.string() + " does not exist");
+  }
+  if (fs::is_directory(path)) throw auv::ConfigError("", option, path, "is a folder, not a file name");
+}
+
 struct RunArgs {
   std::string scenario{"table1"};
   std::string controller{"los_pid"};
@@ -57,6 +68,9 @@ struct RunArgs {
 };
 
 int Run(const RunArgs& a) {
+  CheckOutputPath("--log", a.log);
+  CheckOutputPath("--report", a.report);
+  CheckOutputPath("--plot", a.plot);
   const auv::Scenario sc = auv::LoadScenario(a.scenario);
   auv::ControllerInstance ci = auv::MakeController(a.controller, a.gains, sc);
   const auv::Plant plant(auv::VehicleModel(sc.vehicle), auv::Current(sc.current));
@@ -107,6 +121,7 @@ struct PlotArgs {
 };
 
 int Plot(const PlotArgs& a) {
+  CheckOutputPath("--out", a.out);
   std::ifstream in(a.log, std::ios::binary);
   if (!in) throw auv::ConfigError(a.log, "", "", "cannot open log file");
   std::ostringstream ss;
@@ -117,7 +132,7 @@ int Plot(const PlotArgs& a) {
   try {
     svg = auv::PlotSvg(log, panels, a.title.empty() ? a.log : a.title);
   } catch (const std::out_of_range& e) {
-    throw auv::ConfigError(a.log, "--columns", a.columns, e.what());
+    throw auv::ConfigError(a.log, a.columns.empty() ? "(default panels)" : "--columns", a.columns, e.what());
   }
   const std::string out = a.out.empty() ? a.log + ".svg" : a.out;
   auv::WriteFileAtomically(out, svg);
@@ -136,12 +151,7 @@ struct CompareArgs {
 
 int Compare(const CompareArgs& a) {
   namespace fs = std::filesystem;
-  const auv::Suite suite = auv::LoadSuite(a.suite);
-  if (!fs::is_directory(a.out)) {
-    std::error_code ec;
-    fs::create_directories(a.out, ec);
-    if (ec) throw std::runtime_error(a.out + ": cannot create the output folder");
-  }
+  const auv::Suite suite = auv::LoadSuite(a.suite);  // reads and validates every referenced file
   const bool show = a.progress || (!a.quiet && ::isatty(2));
   auv::CompareOptions opt;
   opt.jobs = a.jobs;
@@ -172,7 +182,9 @@ int Compare(const CompareArgs& a) {
       }
     }
   }
-  if (a.figures) fs::create_directories(fs::path(a.out) / "figures");
+  std::error_code ec;
+  fs::create_directories(a.figures ? fs::path(a.out) / "figures" : fs::path(a.out), ec);
+  if (ec) throw std::runtime_error(a.out + ": cannot create the output folder");
   for (const auto& [path, text] : files) auv::WriteFileAtomically(path, text);
   std::cout << auv::MetricsTable(all);
   std::printf("suite %s: %zu runs on %d threads in %.2f s; wrote", suite.name.c_str(), all.size(), res.jobs,

@@ -31,6 +31,7 @@ std::string Escape(const std::string& s) {
 // "nice" tick step for a range
 double TickStep(double range) {
   const double raw = range / 5.0;
+  if (!(raw > 0.0) || !std::isfinite(raw)) return 1.0;
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   for (double m : {1.0, 2.0, 5.0, 10.0}) {
     if (m * mag >= raw) return m * mag;
@@ -121,13 +122,19 @@ std::string PlotSvg(const Log& log, const std::vector<PlotPanel>& panels, const 
            "\" fill=\"none\" stroke=\"#444\"/>\n";
     // ticks and grid
     const double sx = TickStep(x1 - x0), sy = TickStep(y1 - y0);
-    for (double v = std::ceil(x0 / sx) * sx; v <= x1 + 1e-9 * sx; v += sx) {
+    // at most a dozen ticks, counted by index so that a degenerate range cannot loop forever
+    const double fx = std::ceil(x0 / sx) * sx, fy = std::ceil(y0 / sy) * sy;
+    for (int i = 0; i <= 12; ++i) {
+      const double v = fx + i * sx;
+      if (v > x1 + 1e-9 * sx) break;
       svg += "<line x1=\"" + Num(X(v)) + "\" y1=\"" + Num(top + 20) + "\" x2=\"" + Num(X(v)) + "\" y2=\"" +
              Num(top + 20 + h) + "\" stroke=\"#ddd\"/>\n";
       svg += "<text x=\"" + Num(X(v)) + "\" y=\"" + Num(top + 20 + h + 15) + "\" text-anchor=\"middle\">" +
              Num(std::abs(v) < 1e-12 * sx ? 0.0 : v) + "</text>\n";
     }
-    for (double v = std::ceil(y0 / sy) * sy; v <= y1 + 1e-9 * sy; v += sy) {
+    for (int i = 0; i <= 12; ++i) {
+      const double v = fy + i * sy;
+      if (v > y1 + 1e-9 * sy) break;
       svg += "<line x1=\"" + Num(kLeft) + "\" y1=\"" + Num(Y(v)) + "\" x2=\"" + Num(kLeft + w) + "\" y2=\"" + Num(Y(v)) +
              "\" stroke=\"#ddd\"/>\n";
       svg += "<text x=\"" + Num(kLeft - 6) + "\" y=\"" + Num(Y(v) + 4) + "\" text-anchor=\"end\">" +

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "auv/fields.hpp"
 #include "auv/simulator.hpp"
 
 namespace auv {
@@ -18,7 +19,7 @@ void WriteFileAtomically(const std::string& path, const std::string& content);
 std::string LogToCsv(const Log& log);
 
 /// Parses CSV produced by LogToCsv (or any CSV with a header row and numeric cells).
-/// Throws std::runtime_error naming the line on malformed input.
+/// Throws ConfigError naming the file, the line and the offending cell on malformed input.
 Log LogFromCsv(const std::string& text, const std::string& display_name);
 
 }  // namespace auv

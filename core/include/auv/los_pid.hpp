@@ -45,7 +45,7 @@ struct LosPidGains {
     v.Field("lookahead", &lookahead, Positive(), "m", "LOS look-ahead distance Delta");
     v.Field("k_i_los", &k_i_los, NonNegative(), "-", "integral LOS gain on cross/vertical-track error");
     v.Field("k_s", &k_s, NonNegative(), "1/s", "along-track speed correction u_c = U_d - k_s s_e");
-    v.Field("u_min", &u_min, AnyFinite(), "m/s", "lower bound of the speed command");
+    v.Field("u_min", &u_min, NonNegative(), "m/s", "lower bound of the speed command");
     v.Field("u_max", &u_max, Positive(), "m/s", "upper bound of the speed command");
     v.Field("kp_u", &kp_u, NonNegative(), "N s/m", "surge speed proportional gain");
     v.Field("ki_u", &ki_u, NonNegative(), "N/m", "surge speed integral gain");

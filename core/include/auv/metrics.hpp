@@ -21,7 +21,7 @@ struct MetricsConfig {
   void VisitFields(V& v) {
     v.Field("e_l_window", &e_l_window, NonNegative(), "s", "[lo, hi] window of e_l (max |e| on the straight line)");
     v.Field("e_b_window", &e_b_window, NonNegative(), "s", "[lo, hi] window of e_b (max |e| on the spiral)");
-    v.Field("settle_band", &settle_band, Positive(), "m", "error band that defines the settling time");
+    v.Field("settle_band", &settle_band, Positive(), "m", "settling time = last sample with |e| above this band");
   }
 };
 
@@ -34,7 +34,7 @@ struct Metrics {
   double L2_tau23{0};     // N m, RMS of sqrt(tau_2^2 + tau_3^2)
   double max_error{0};    // m, max |e| over the run
   double final_error{0};  // m, |e| at the last sample
-  double settling_time{0};  // s, first time after which |e| <= settle_band until the end (NaN: never)
+  double settling_time{0};  // s, time of the last sample with |e| > settle_band (first sample if none; NaN: still outside at the end)
   long samples{0};        // number of samples
 };
 

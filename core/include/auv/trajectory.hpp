@@ -47,11 +47,11 @@ struct TrajectorySegment {
   void VisitFields(V& v) {
     v.Choice("type", &type, kTypeNames, "straight | turn | helix");
     v.Choice("direction", &direction, kDirectionNames, "right (psi increasing) | left");
-    v.Field("duration", &duration, NonNegative(), "s", "segment length in time, including its blend");
-    v.Field("radius", &radius, Positive(), "m", "turn radius (turn, helix)");
-    v.Field("angle_deg", &angle_deg, NonNegative(), "deg", "turn angle; sets the duration when duration is 0");
+    v.Field("duration", &duration, Closed(0.0, 1e6), "s", "segment length in time, including its blend");
+    v.Field("radius", &radius, AtLeast(0.1), "m", "turn radius (turn, helix)");
+    v.Field("angle_deg", &angle_deg, Closed(0.0, 36000.0), "deg", "turn angle; sets the duration when duration is 0");
     v.Field("vertical_rate", &vertical_rate, AnyFinite(), "m/s", "z_dot, positive descending (|.| < speed)");
-    v.Field("blend", &blend, NonNegative(), "s", "smootherstep transition at the segment start");
+    v.Field("blend", &blend, Closed(0.0, 1e5), "s", "smootherstep transition at the segment start");
   }
 };
 

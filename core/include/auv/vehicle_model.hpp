@@ -29,10 +29,6 @@ class VehicleModel {
 
   const VehicleParams& params() const { return params_; }
 
-  /// Pitch-Munk sign convention: +1 is Kirchhoff's +(m33 - m11) u w (default, SPEC 1.3);
-  /// -1 is the (m11 - m33) u w of a public MATLAB implementation (SPEC 9 #27).
-  void set_pitch_munk_sign(double s) { pitch_munk_sign_ = s; }
-
   /// CAUTION: hot loop. Writes f(x, tau) + [c_ned; 0] into `xdot`. At |theta| = 90 deg the yaw
   /// kinematics are singular (psi_dot = r / cos(theta)); the simulator stops before that.
   void CalcDerivatives(const State& x,
@@ -45,7 +41,7 @@ class VehicleModel {
 
  private:
   VehicleParams params_;
-  double pitch_munk_sign_{1.0};
+  double pitch_munk_sign_;  // +1 Kirchhoff, -1 MATLAB (VehicleParams::pitch_munk)
 };
 
 }  // namespace auv

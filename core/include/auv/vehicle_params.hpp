@@ -2,6 +2,7 @@
 /// @file vehicle_params.hpp
 /// Physical parameters of the torpedo AUV (SPEC 1.4, paper Appendix A).
 
+#include <array>
 #include <string>
 
 #include "auv/fields.hpp"
@@ -12,6 +13,12 @@ namespace auv {
 /// All drag coefficients are positive magnitudes that enter the dynamics with a minus sign.
 /// Defaults are the paper's Appendix A values with z_B = -0.1 m (SPEC D).
 struct VehicleParams {
+  /// Sign convention of the pitch Munk moment (SPEC 9 #27): Kirchhoff's +(m33 - m11) u w (default,
+  /// SPEC 1.3; it does no work, like every added-mass term) or the (m11 - m33) u w of a public MATLAB
+  /// implementation of the same vehicle.
+  enum class PitchMunk { kKirchhoff, kMatlab };
+  static constexpr std::array<const char*, 2> kPitchMunkNames{"kirchhoff", "matlab"};
+
   double m11{215.0};  // kg, surge mass incl. added mass
   double m22{265.0};  // kg, sway mass incl. added mass
   double m33{265.0};  // kg, heave mass incl. added mass
@@ -31,6 +38,7 @@ struct VehicleParams {
   double B{1813.0};   // N, buoyancy
   double zG{0.1};     // m, centre of gravity below the body origin (z down)
   double zB{-0.1};    // m, centre of buoyancy (SPEC 9 #2; the paper prints a second "z_G = 0.1")
+  PitchMunk pitch_munk{PitchMunk::kKirchhoff};
 
   /// Restoring-moment coefficient z_G W - z_B B (N m); 362.6 for the defaults.
   double restoring() const { return zG * W - zB * B; }
@@ -65,6 +73,8 @@ struct VehicleParams {
     v.Field("B", &B, Positive(), "N", "buoyancy (W = B: neutrally buoyant, Assumption 1(4))");
     v.Field("zG", &zG, AnyFinite(), "m", "z of the centre of gravity (down positive)");
     v.Field("zB", &zB, AnyFinite(), "m", "z of the centre of buoyancy (down positive)");
+    v.Choice("pitch_munk", &pitch_munk, kPitchMunkNames,
+             "pitch Munk moment: kirchhoff +(m33-m11) u w (SPEC 1.3) | matlab (m11-m33) u w (SPEC 9 #27)");
   }
 };
 
