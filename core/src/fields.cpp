@@ -32,7 +32,7 @@ std::string Compose(const std::string& file, const std::string& path, const std:
                     const std::string& rule, const std::string& owner) {
   std::string where = file.empty() ? owner : file;
   std::string msg = where.empty() ? "" : where + ": ";
-  msg += (path.empty() ? "/" : path) + ": " + rule;
+  msg += (path.empty() ? "" : path + ": ") + rule;  // file-level errors have no JSON path
   if (!value.empty()) msg += " (got " + value + ")";
   return msg;
 }

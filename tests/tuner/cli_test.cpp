@@ -114,6 +114,46 @@ TEST(CliTest, EveryBadInputClassExitsTwoWithOneLineAndTouchesNoOutput) {
   EXPECT_EQ(r.code, 2);
 }
 
+TEST(CliTest, ReferencedFilesGainsSuitesAndLogsAreCheckedToo) {
+  struct Case {
+    std::string args, expect;
+  };
+  const std::string dir = ::testing::TempDir();
+  const std::string missing_vehicle =
+      Write("missing_vehicle.json", R"({"name": "x", "sim": {"duration": 20}, "vehicle": "nope/missing.json"})");
+  const std::string radius = Write("radius.json", R"({"name": "x", "sim": {"duration": 20},
+    "trajectory": {"segments": [{"type": "turn", "radius": -5, "duration": 10}]}})");
+  const std::string dup = Write("dup.json", R"({"name": "x", "sim": {"duration": 20, "duration": 30}})");
+  const std::string gains_type = Write("gains_type.json", R"({"controller": "gappc", "k2": [900, "a", 0.45]})");
+  const std::string gains_len = Write("gains_len.json", R"({"controller": "ppc", "l1": [0.1, 0.2]})");
+  const std::string suite = Write("bad_suite.json", R"({"name": "s", "controllers": [{"name": "gappc"}],
+    "scenarios": [{"table": "t", "scenario": "short.json",
+      "claims": [{"text": "c", "controller": "dcarc", "metric": "e_l", "rank": "lowest", "among": ["gappc"]}]}]})");
+  Write("short.json", kShort);
+  const std::string suite_table = Write("bad_table.json", R"({"name": "s", "controllers": [{"name": "gappc"}],
+    "scenarios": [{"table": "..", "scenario": "short.json"}]})");
+  const std::string csv = Write("bad.csv", "t,x\n0,1\n0.01,abc\n");
+  const Case cases[] = {
+      {"run " + missing_vehicle, missing_vehicle + ": /vehicle: cannot open the referenced file"},
+      {"run " + radius, radius + ": /trajectory/segments/0/radius: must be finite and >= 0.1 (got -5)"},
+      {"run " + dup, dup + ": /sim/duration: duplicate key"},
+      {"run table1 -c gappc -g " + gains_type, gains_type + ": /k2/1: must be a number (got \"a\")"},
+      {"run table1 -c ppc -g " + gains_len, gains_len + ": /l1: must be an array of 3 numbers"},
+      {"run table1 -c ppc -g " + dir + "/no_gains.json", "no_gains.json: cannot open file"},
+      {"compare " + suite + " --out " + dir + "/never", suite + ": /scenarios/0/claims/0/controller: must name a controller of this suite"},
+      {"compare " + suite_table + " --out " + dir + "/never", suite_table + ": /scenarios/0/table: must match"},
+      {"plot " + csv, csv + ": line 3, column 2: every cell must be a number (got \"abc\")"},
+      {"run table1 --report " + dir + "/no/such/folder/r.json", "--report: the output folder"},
+  };
+  for (const Case& c : cases) {
+    const Result r = RunAuvtune(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << ": " << r.out;
+    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.args << ": " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/never"));  // a bad suite creates no output folder
+}
+
 TEST(CliTest, DivergedRunIsAnOutcomeWithExitThree) {
   // a 1 m error bound cannot hold from a 15 m initial offset: reported, not crashed
   const std::string sc = Write("diverge.json", R"({"name": "d", "sim": {"duration": 20, "max_error": 1},
