@@ -58,11 +58,12 @@ TEST(ErrorSystemTest, ImposingZeroY1GivesExponentialDecayOfPositionError) {
   }
 }
 
-TEST(ErrorSystemTest, FirstLoopDynamicsMatchTheDerivedIdentity) {
-  // SPEC 2.1 [D]: P_1 y_1_dot = phi^T theta + diag(phi_u) y_2d - P_1 sigma + coupling, checked against
-  // central differences of y_1 along the plant's own motion (no current)
+// SPEC 2.1 [D]: P_1 y_1_dot = phi^T theta + diag(phi_u) y_2d - P_1 sigma + coupling, checked against
+// central differences of y_1 along the plant's own motion. With a variant-B current the identity holds
+// unchanged (v water-relative, sigma from the measured ground velocity) plus R^T c_dot (SPEC 6).
+void CheckFirstLoopIdentity(const CurrentParams& current) {
   const VehicleParams p;
-  const Plant plant(VehicleModel(p), Current(CurrentParams{}));
+  const Plant plant{VehicleModel(p), Current(current)};
   const Trajectory traj(TrajectoryParams::Paper());
   const Eigen::Vector3d k1(1.0, 1.0, 1.0);
   std::mt19937 gen(3);
@@ -106,10 +107,23 @@ TEST(ErrorSystemTest, FirstLoopDynamicsMatchTheDerivedIdentity) {
         (u * r - p.Yv / d2 * v - p.Yvv / d2 * std::abs(v) * v + p12 * r * w * std::tan(th) - p12 * sigma[1]) / p12;
     const double row3 =
         (-u * q - p.Zw / d3 * w - p.Zww / d3 * std::abs(w) * w - p13 * r * v * std::tan(th) - p13 * sigma[2]) / p13;
-    EXPECT_NEAR(ydot_fd[0], row1, 1e-6 * std::max(1.0, std::abs(row1))) << "trial " << trial;
-    EXPECT_NEAR(ydot_fd[1], row2, 1e-6 * std::max(1.0, std::abs(row2))) << "trial " << trial;
-    EXPECT_NEAR(ydot_fd[2], row3, 1e-6 * std::max(1.0, std::abs(row3))) << "trial " << trial;
+    const Eigen::Vector3d cdot = R.transpose() * plant.current().NedRate(t);
+    EXPECT_NEAR(ydot_fd[0], row1 + cdot[0], 1e-6 * std::max(1.0, std::abs(row1))) << "trial " << trial;
+    EXPECT_NEAR(ydot_fd[1], row2 + cdot[1], 1e-6 * std::max(1.0, std::abs(row2))) << "trial " << trial;
+    EXPECT_NEAR(ydot_fd[2], row3 + cdot[2], 1e-6 * std::max(1.0, std::abs(row3))) << "trial " << trial;
   }
+}
+
+TEST(ErrorSystemTest, FirstLoopDynamicsMatchTheDerivedIdentity) { CheckFirstLoopIdentity(CurrentParams{}); }
+
+TEST(ErrorSystemTest, CurrentAddsOnlyRotatedCurrentRateToFirstLoopDynamics) {
+  CurrentParams c;
+  c.kind = CurrentParams::Kind::kCosine;
+  c.variant = CurrentParams::Variant::kB;
+  c.speed = 0.5;
+  c.omega = 0.05;  // |c_dot| up to 0.025 m/s^2, far above the finite-difference error
+  c.beta_deg = 60.0;
+  CheckFirstLoopIdentity(c);
 }
 
 TEST(ErrorSystemTest, RotationRateMatrixGivesRotationDerivative) {
