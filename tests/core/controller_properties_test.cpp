@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -130,6 +131,44 @@ TEST_P(ControllerPropertyTest, ShippedGainsFileEqualsBuiltInDefaults) {
 INSTANTIATE_TEST_SUITE_P(AllControllers, ControllerPropertyTest,
                          ::testing::Values("gappc", "ppc", "dcarc", "los_pid"),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+}  // namespace
+}  // namespace auv
+
+namespace auv {
+namespace {
+
+// every named reconstruction option that keeps the loop stable on the paper scenarios must run them
+// to the end; the ones that do not (documented in results/README.md) are reported as outcomes
+struct OptionCase {
+  const char* controller;
+  const char* gains;  // JSON fields on top of the defaults
+};
+
+class ControllerOptionTest : public ::testing::TestWithParam<OptionCase> {};
+
+TEST_P(ControllerOptionTest, OptionRunsBothPaperScenariosToTheEnd) {
+  const std::string path = ::testing::TempDir() + "/option_" + GetParam().controller + ".json";
+  std::ofstream(path) << "{\"controller\": \"" << GetParam().controller << "\", " << GetParam().gains << "}";
+  for (const char* name : {"table1", "table2"}) {
+    const Scenario sc = LoadScenario(name);
+    ControllerInstance ci = MakeController(GetParam().controller, path, sc);
+    const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
+    const RolloutResult r =
+        Simulate(plant, ci.controller.get(), Trajectory(sc.trajectory), sc.sim, sc.initial.ToState(), sc.metrics);
+    EXPECT_EQ(r.outcome, Outcome::kCompleted) << GetParam().gains << " on " << name << ": " << r.message;
+    EXPECT_LT(r.metrics.e_b, 1.0) << GetParam().gains << " on " << name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    NamedOptions, ControllerOptionTest,
+    ::testing::Values(OptionCase{"gappc", R"("reset_floor": false)"}, OptionCase{"gappc", R"("event_trigger": false)"},
+                      OptionCase{"gappc", R"("saturate": true)"}, OptionCase{"gappc", R"("los_tangent_distance": 0.5)"},
+                      OptionCase{"gappc", R"("xi_eps": 0.01, "u_floor": 0.5)"}, OptionCase{"ppc", R"("saturate": true)"},
+                      OptionCase{"ppc", R"("rho1_inf": [0.1, 0.1, 0.1])"}, OptionCase{"dcarc", R"("saturate": true)"},
+                      OptionCase{"dcarc", R"("h1": [30, 0.5, 0.5], "h2": [10, 10])"},
+                      OptionCase{"los_pid", R"("drag_feedforward": true)"}));
 
 }  // namespace
 }  // namespace auv

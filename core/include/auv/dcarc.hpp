@@ -24,6 +24,10 @@
 ///   vartheta_hat <- clip(vartheta_hat + t_1 Gamma_theta o psi^d y, box),  d_hat <- clip(d_hat + t_1 gamma_d y, +-d_M),
 /// box = [box_lo, box_hi] x vartheta_hat(0), vartheta_hat(0) computed from the nominal model.
 ///
+/// The plain-regressor option cancels the true drag at the measured speed; from the paper's 15 m
+/// initial offset (y_1 about -10 m/s) nothing then limits the surge speed and the run diverges
+/// (results/README.md). The desired-compensation default compensates drag at U_d only.
+///
 /// Gamma_theta defaults: Gamma = k_s / (T_a psi_ref^2) with T_a = 25 s (about 4 time constants in
 /// 100 s, SPEC 5 "settle in about 100 s"), where psi_ref is a typical regressor magnitude on the paper
 /// path, floored at 0.1: row 11 psi_ref = [0.5, 0.1, 0.1, 1.5, 2.25] (sigma_1 in transients, v r, w q,
