@@ -59,8 +59,22 @@ TEST(ErrorSystemTest, ImposingZeroY1GivesExponentialDecayOfPositionError) {
 }
 
 // SPEC 2.1 [D]: P_1 y_1_dot = phi^T theta + diag(phi_u) y_2d - P_1 sigma + coupling, checked against
-// central differences of y_1 along the plant's own motion. With a variant-B current the identity holds
-// unchanged (v water-relative, sigma from the measured ground velocity) plus R^T c_dot (SPEC 6).
+// central differences of y_1 along the plant's own motion. With a current whose body components are c_b
+// (R^T eta_1_dot = nu_1 + c_b) the identity holds with v water-relative and sigma from the measured ground
+// velocity, plus c_b_dot + S_1 c_b; for variant B that sum is exactly R^T c_dot (SPEC 6).
+Eigen::Vector3d CurrentTerm(const Current& c, double t, const State& x) {
+  const double th = x[kTheta], psi = x[kPsi];
+  if (c.params().variant == CurrentParams::Variant::kB) return BodyToNed(th, psi).transpose() * c.NedRate(t);
+  // variant A: c_b = V_C [cos(beta - psi), sin(beta - psi), 0], frozen in pitch
+  const double beta = c.params().beta_deg * M_PI / 180.0, vc = c.Magnitude(t);
+  const double vc_dot = -c.params().speed * c.params().omega * std::sin(c.params().omega * t);
+  const double psi_dot = x[kR] / std::cos(th);
+  const Eigen::Vector3d cb(vc * std::cos(beta - psi), vc * std::sin(beta - psi), 0.0);
+  const Eigen::Vector3d cb_dot(vc_dot * std::cos(beta - psi) + vc * std::sin(beta - psi) * psi_dot,
+                               vc_dot * std::sin(beta - psi) - vc * std::cos(beta - psi) * psi_dot, 0.0);
+  return cb_dot + RotationRateMatrix(th, x[kQ], x[kR]) * cb;
+}
+
 void CheckFirstLoopIdentity(const CurrentParams& current) {
   const VehicleParams p;
   const Plant plant{VehicleModel(p), Current(current)};
@@ -107,7 +121,7 @@ void CheckFirstLoopIdentity(const CurrentParams& current) {
         (u * r - p.Yv / d2 * v - p.Yvv / d2 * std::abs(v) * v + p12 * r * w * std::tan(th) - p12 * sigma[1]) / p12;
     const double row3 =
         (-u * q - p.Zw / d3 * w - p.Zww / d3 * std::abs(w) * w - p13 * r * v * std::tan(th) - p13 * sigma[2]) / p13;
-    const Eigen::Vector3d cdot = R.transpose() * plant.current().NedRate(t);
+    const Eigen::Vector3d cdot = CurrentTerm(plant.current(), t, x);
     EXPECT_NEAR(ydot_fd[0], row1 + cdot[0], 1e-6 * std::max(1.0, std::abs(row1))) << "trial " << trial;
     EXPECT_NEAR(ydot_fd[1], row2 + cdot[1], 1e-6 * std::max(1.0, std::abs(row2))) << "trial " << trial;
     EXPECT_NEAR(ydot_fd[2], row3 + cdot[2], 1e-6 * std::max(1.0, std::abs(row3))) << "trial " << trial;
@@ -124,6 +138,28 @@ TEST(ErrorSystemTest, CurrentAddsOnlyRotatedCurrentRateToFirstLoopDynamics) {
   c.omega = 0.05;  // |c_dot| up to 0.025 m/s^2, far above the finite-difference error
   c.beta_deg = 60.0;
   CheckFirstLoopIdentity(c);
+}
+
+TEST(ErrorSystemTest, VariantACurrentCouplesPitchRateIntoTheHeaveError) {
+  // SPEC 6 calls variant A equivalent to B at theta = 0, but its body components do not rotate with
+  // pitch: the heave row gains -(q u_C + r tan(theta) v_C), i.e. p_13 y_13_dot = -(u + p_13 u_C) q + ...
+  // With p_13 = 5.3 a head current of u_C = -u / p_13 (0.35 m/s at 1.84 m/s) cancels the pitch-rate
+  // input gain the heave channel relies on (results/README.md)
+  CurrentParams c;
+  c.kind = CurrentParams::Kind::kCosine;
+  c.variant = CurrentParams::Variant::kA;
+  c.speed = 0.5;
+  c.omega = 0.05;
+  c.beta_deg = 60.0;
+  CheckFirstLoopIdentity(c);
+  // the q coefficient of the extra heave term is -u_C (times p_13 in p_13 y_13_dot)
+  const Current cur(c);
+  State x = State::Zero();
+  x[kPsi] = M_PI;  // heading south: u_C = V_C cos(60 deg - 180 deg) < 0, a head current component
+  x[kQ] = 0.1;
+  const double uc = cur.Magnitude(0.0) * std::cos(M_PI / 3.0 - M_PI);
+  EXPECT_LT(uc, 0.0);
+  EXPECT_NEAR(CurrentTerm(cur, 0.0, x)[2], -x[kQ] * uc, 1e-15);
 }
 
 TEST(ErrorSystemTest, RotationRateMatrixGivesRotationDerivative) {
