@@ -20,7 +20,6 @@ auv_test_executable(core_tests
     core/simulator_test.cpp
     core/los_pid_test.cpp
     core/config_io_test.cpp
-    # controllers of issue 3 (appended below this line)
     core/prescribed_performance_test.cpp
     core/dcarc_test.cpp
     core/controller_properties_test.cpp
