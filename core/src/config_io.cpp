@@ -704,33 +704,24 @@ ControllerInstance MakeController(const std::string& name, const std::string& ga
   const VehicleParams nominal = scenario.nominal.Resolve(scenario.vehicle);
   ControllerInstance out;
   out.name = name;
+  // reads the gains (defaults where omitted), records them, and builds the controller from them
+  auto build = [&](auto gains, auto make) {
+    out.gains_source = ReadGains(name, gains_path, &gains);
+    out.gains_json = GainsText(name, gains);
+    out.controller = make(gains);
+    return std::move(out);
+  };
   if (name == "los_pid") {
-    LosPidGains g;
-    out.gains_source = ReadGains(name, gains_path, &g);
-    out.gains_json = GainsText(name, g);
-    out.controller = std::make_unique<LosPidController>(g, nominal, period);
-    return out;
+    return build(LosPidGains{}, [&](const LosPidGains& g) { return std::make_unique<LosPidController>(g, nominal, period); });
   }
   if (name == "gappc") {
-    GappcGains g;
-    out.gains_source = ReadGains(name, gains_path, &g);
-    out.gains_json = GainsText(name, g);
-    out.controller = std::make_unique<PrescribedPerformanceController>(g, period);
-    return out;
+    return build(GappcGains{}, [&](const GappcGains& g) { return std::make_unique<PrescribedPerformanceController>(g, period); });
   }
   if (name == "ppc") {
-    PpcGains g;
-    out.gains_source = ReadGains(name, gains_path, &g);
-    out.gains_json = GainsText(name, g);
-    out.controller = std::make_unique<PrescribedPerformanceController>(g, period);
-    return out;
+    return build(PpcGains{}, [&](const PpcGains& g) { return std::make_unique<PrescribedPerformanceController>(g, period); });
   }
   if (name == "dcarc") {
-    DcarcGains g;
-    out.gains_source = ReadGains(name, gains_path, &g);
-    out.gains_json = GainsText(name, g);
-    out.controller = std::make_unique<DcarcController>(g, nominal, period);
-    return out;
+    return build(DcarcGains{}, [&](const DcarcGains& g) { return std::make_unique<DcarcController>(g, nominal, period); });
   }
   std::string names;
   for (const auto& n : ControllerNames()) names += (names.empty() ? "" : ", ") + n;

@@ -17,15 +17,9 @@ namespace auv {
 namespace {
 
 using test::Aligned;
+using test::RunScenario;
 using test::Signal;
 
-RolloutResult RunScenario(Controller* c, const Scenario& sc, bool log) {
-  const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
-  const Trajectory traj(sc.trajectory);
-  SimOptions opt;
-  opt.record_log = log;
-  return Simulate(plant, c, traj, sc.sim, sc.initial.ToState(), sc.metrics, opt);
-}
 
 // estimates flattened in the signal order
 std::vector<double> Flat(const DcarcParameters& p) {

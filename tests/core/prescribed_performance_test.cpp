@@ -19,15 +19,9 @@ namespace auv {
 namespace {
 
 using test::Aligned;
+using test::RunScenario;
 using test::Signal;
 
-RolloutResult RunScenario(Controller* c, const Scenario& sc, bool log) {
-  const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
-  const Trajectory traj(sc.trajectory);
-  SimOptions opt;
-  opt.record_log = log;
-  return Simulate(plant, c, traj, sc.sim, sc.initial.ToState(), sc.metrics, opt);
-}
 
 // column indices of a 3- or 2-vector signal "base_1", "base_2", ...
 std::array<std::size_t, 3> Cols(const Log& log, const std::string& base, int n = 3) {

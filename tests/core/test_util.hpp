@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "auv/controller.hpp"
+#include "auv/scenario.hpp"
+#include "auv/simulator.hpp"
 #include "auv/state.hpp"
 
 namespace auv::test {
@@ -46,6 +48,15 @@ inline double Signal(const Controller& c, const std::string& name) {
   }
   ADD_FAILURE() << "no signal " << name;
   return std::nan("");
+}
+
+// runs `c` on scenario `sc` (with a control-rate log when `log`)
+inline RolloutResult RunScenario(Controller* c, const Scenario& sc, bool log) {
+  const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
+  const Trajectory traj(sc.trajectory);
+  SimOptions opt;
+  opt.record_log = log;
+  return Simulate(plant, c, traj, sc.sim, sc.initial.ToState(), sc.metrics, opt);
 }
 
 }  // namespace auv::test
