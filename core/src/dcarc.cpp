@@ -163,11 +163,7 @@ void DcarcController::Compute(double, const Measurement& m, const Reference& ref
   ProjectInto<Eigen::Vector2d>(dt * g.gamma_d2.cwiseProduct(y2_), -g.d_M2, g.d_M2, &dhat2_);
 
   *tau = Input(tau1, tau2, tau3);
-  if (g.saturate) {
-    (*tau)[0] = std::clamp((*tau)[0], -g.tau1_max, g.tau1_max);
-    (*tau)[1] = std::clamp((*tau)[1], -g.tau23_max, g.tau23_max);
-    (*tau)[2] = std::clamp((*tau)[2], -g.tau23_max, g.tau23_max);
-  }
+  g.limits.Apply(tau);
   initialised_ = true;
 }
 

@@ -212,11 +212,7 @@ void PrescribedPerformanceController::Compute(double t, const Measurement& m, co
 
   // optional actuator limits (SPEC 3.5 step 6)
   *tau = Input(tau1, tau23[0], tau23[1]);
-  if (g.saturate) {
-    (*tau)[0] = std::clamp((*tau)[0], -g.tau1_max, g.tau1_max);
-    (*tau)[1] = std::clamp((*tau)[1], -g.tau23_max, g.tau23_max);
-    (*tau)[2] = std::clamp((*tau)[2], -g.tau23_max, g.tau23_max);
-  }
+  g.limits.Apply(tau);
   initialised_ = true;
 }
 

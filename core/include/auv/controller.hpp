@@ -4,8 +4,11 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <string>
 #include <vector>
+
+#include "auv/fields.hpp"
 
 #include "auv/state.hpp"
 #include "auv/trajectory.hpp"
@@ -29,6 +32,29 @@ struct Measurement {
 Measurement Measure(const State& x, const State& xdot);
 /// The same from the state and the ground velocity eta_1_dot.
 Measurement Measure(const State& x, const Eigen::Vector3d& ground_velocity);
+
+/// Optional actuator limits (SPEC 3.5 step 6, 9 #19; the paper states none, so off by default).
+/// Its fields sit flat in a controller's gains ("saturate", "tau1_max", "tau23_max").
+struct ActuatorLimits {
+  bool saturate{false};     // clip the outputs to the limits below
+  double tau1_max{1000.0};  // N, |tau_1| limit
+  double tau23_max{300.0};  // N m, |tau_2|, |tau_3| limit
+
+  /// CAUTION: hot loop. Clips tau in place when `saturate`.
+  void Apply(Input* tau) const {
+    if (!saturate) return;
+    (*tau)[0] = std::clamp((*tau)[0], -tau1_max, tau1_max);
+    (*tau)[1] = std::clamp((*tau)[1], -tau23_max, tau23_max);
+    (*tau)[2] = std::clamp((*tau)[2], -tau23_max, tau23_max);
+  }
+
+  template <class V>
+  void VisitFields(V& v) {
+    v.Flag("saturate", &saturate, "clip tau_1 to tau1_max and tau_2, tau_3 to tau23_max");
+    v.Field("tau1_max", &tau1_max, Positive(), "N", "surge force limit (with saturate)");
+    v.Field("tau23_max", &tau23_max, Positive(), "N m", "pitch and yaw moment limit (with saturate)");
+  }
+};
 
 /// A discrete-time controller running at a fixed period with a zero-order hold on its output.
 /// Compute() is called once per control period, at t = 0, period, 2 period, ...; it may update

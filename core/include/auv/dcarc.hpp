@@ -72,9 +72,7 @@ struct DcarcGains {
   double rate_limit{0.3};                         // rad/s, |r_d|, |q_d| limit before the dirty derivative
   double T_f{0.05};                               // s, dirty-derivative time constant
   double u_floor{0.2};                            // m/s, u_s = max(u, u_floor)
-  bool saturate{false};                           // clip the outputs to the actuator limits below
-  double tau1_max{1000.0};                        // N
-  double tau23_max{300.0};                        // N m
+  ActuatorLimits limits;  // optional saturation of the outputs (off by default)
 
   /// Checks every field rule and box_lo <= 1 <= box_hi (throws ConfigError).
   void Validate() const;
@@ -107,9 +105,7 @@ struct DcarcGains {
     v.Field("rate_limit", &rate_limit, Positive(), "rad/s", "|r_d|, |q_d| limit applied before the dirty derivative");
     v.Field("T_f", &T_f, Positive(), "s", "time constant of the dirty derivative s / (T_f s + 1)");
     v.Field("u_floor", &u_floor, Positive(), "m/s", "u_s = max(u, u_floor) in r_d, q_d");
-    v.Flag("saturate", &saturate, "clip tau_1 to tau1_max and tau_2, tau_3 to tau23_max");
-    v.Field("tau1_max", &tau1_max, Positive(), "N", "surge force limit (with saturate)");
-    v.Field("tau23_max", &tau23_max, Positive(), "N m", "pitch and yaw moment limit (with saturate)");
+    limits.VisitFields(v);
   }
 };
 

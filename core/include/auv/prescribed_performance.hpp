@@ -41,9 +41,7 @@ struct PrescribedPerformanceLoopGains {
   Eigen::Vector2d d_M2{5.0, 5.0};             // N m, bounds of uhat_2 (= u_U2)
   double xi_eps{1e-3};                        // -, |xi| is clipped to 1 - xi_eps
   double u_floor{0.2};                        // m/s, u_s = max(u, u_floor) when dividing by u
-  bool saturate{false};                       // clip the outputs to the actuator limits below
-  double tau1_max{1000.0};                    // N, |tau_1| limit when `saturate`
-  double tau23_max{300.0};                    // N m, |tau_2|, |tau_3| limit when `saturate`
+  ActuatorLimits limits;  // optional saturation of the outputs (off by default)
 
   /// Checks every field rule (throws ConfigError).
   void Validate() const;
@@ -64,9 +62,7 @@ struct PrescribedPerformanceLoopGains {
     v.Field("d_M2", &d_M2, NonNegative(), "N m", "projection bounds |uhat_2| <= d_M2");
     v.Field("xi_eps", &xi_eps, Open(0.0, 1.0), "-", "|xi| = |y / rho| is clipped to 1 - xi_eps before atanh");
     v.Field("u_floor", &u_floor, Positive(), "m/s", "u_s = max(u, u_floor) in r_d, q_d");
-    v.Flag("saturate", &saturate, "clip tau_1 to tau1_max and tau_2, tau_3 to tau23_max");
-    v.Field("tau1_max", &tau1_max, Positive(), "N", "surge force limit (with saturate)");
-    v.Field("tau23_max", &tau23_max, Positive(), "N m", "pitch and yaw moment limit (with saturate)");
+    limits.VisitFields(v);
   }
 };
 
