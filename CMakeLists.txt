@@ -21,6 +21,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
+find_package(Ceres 2.1 REQUIRED)
 
 # warnings for our own targets only
 add_library(auv_warnings INTERFACE)

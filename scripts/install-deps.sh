@@ -6,5 +6,6 @@ apt-get update -qq
 apt-get install -y -qq --no-install-recommends \
   ca-certificates cmake ninja-build g++ make \
   libeigen3-dev nlohmann-json3-dev libcli11-dev \
-  libgtest-dev libbenchmark-dev >/dev/null
+  libgtest-dev libbenchmark-dev \
+  libnlopt-cxx-dev libceres-dev gnuplot-nox >/dev/null
 echo "install-deps: done"

@@ -6,14 +6,14 @@
 #include <cstdio>
 
 #include "auv/config_io.hpp"
+#include "auv/tuner/report_stamp.hpp"
 
 namespace auv {
 
 std::string RunReportJson(const RunRecord& r) {
   using nlohmann::json;
   json j;
-  j["tool"] = "auvtune";
-  j["report"] = "run";
+  StampReport("run", r.scenario_json + r.controller + r.gains_json, r.wall_time_s, &j);
   j["scenario"] = json::parse(r.scenario_json);
   j["controller"] = r.controller;
   j["gains"] = json::parse(r.gains_json);
@@ -23,7 +23,6 @@ std::string RunReportJson(const RunRecord& r) {
   j["message"] = r.message;
   j["t_end"] = r.t_end;
   j["metrics"] = json::parse(MetricsToJson(r.metrics));
-  j["wall_time_s"] = r.wall_time_s;
   return j.dump(2) + "\n";
 }
 
