@@ -26,6 +26,10 @@ auv_test_executable(core_tests
 )
 
 auv_test_executable(tuner_tests
-    tuner/cli_test.cpp)
+    tuner/cli_test.cpp
+    tuner/optimizer_test.cpp
+    tuner/tune_cli_test.cpp
+    tuner/tune_job_test.cpp)
 target_link_libraries(tuner_tests PRIVATE auv::tuner)
+target_include_directories(tuner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(tuner_tests auvtune)

@@ -1,8 +1,11 @@
 add_library(auv_tuner
     src/compare.cpp
+    src/optimizer.cpp
     src/plot.cpp
     src/report.cpp
-    src/report_stamp.cpp)
+    src/report_stamp.cpp
+    src/tune.cpp
+    src/tune_job.cpp)
 add_library(auv::tuner ALIAS auv_tuner)
 # the git revision is read at configure time (re-run cmake to refresh it)
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -13,7 +16,7 @@ endif()
 set_source_files_properties(src/report_stamp.cpp PROPERTIES COMPILE_DEFINITIONS
     "AUVTUNE_VERSION=\"${PROJECT_VERSION}\";AUVTUNE_GIT_REVISION=\"${AUVTUNE_GIT_REVISION}\"")
 target_include_directories(auv_tuner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(auv_tuner PUBLIC auv::core PRIVATE nlohmann_json::nlohmann_json Threads::Threads auv_warnings)
+target_link_libraries(auv_tuner PUBLIC auv::core PRIVATE NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads auv_warnings)
 
 # the command-line tool: one file per subcommand under src/cli/
 add_executable(auvtune
@@ -22,6 +25,7 @@ add_executable(auvtune
     src/cli/compare_command.cpp
     src/cli/fields_command.cpp
     src/cli/plot_command.cpp
-    src/cli/run_command.cpp)
+    src/cli/run_command.cpp
+    src/cli/tune_command.cpp)
 target_include_directories(auvtune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(auvtune PRIVATE auv::tuner auv::core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads auv_warnings)

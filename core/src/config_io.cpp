@@ -478,9 +478,9 @@ Scenario ParseScenarioSource(const Source& src) {
 
 // reads a gains file for controller `name` into `gains` (omitted fields keep their values)
 template <class G>
-std::string ReadGains(const std::string& name, const std::string& path, G* gains) {
-  if (path.empty()) return "defaults";
-  const Source src = ReadFileOrEmbedded(path);
+std::string ReadGains(const std::string& name, const Source* given, const std::string& path, G* gains) {
+  if (!given && path.empty()) return "defaults";
+  const Source src = given ? *given : ReadFileOrEmbedded(path);
   const json j = Parse(src);
   Reader r(j, src.display, "", false, {"controller"});
   const std::string ctrl = r.String("controller", "");
@@ -699,14 +699,18 @@ std::string EmbeddedConfig(const std::string& relative_path) {
 
 std::vector<std::string> ControllerNames() { return {"gappc", "ppc", "dcarc", "los_pid"}; }
 
-ControllerInstance MakeController(const std::string& name, const std::string& gains_path, const Scenario& scenario) {
+namespace {
+
+// builds controller `name` from gains text `given` (when not null) or the file `gains_path`
+ControllerInstance BuildController(const std::string& name, const Source* given, const std::string& gains_path,
+                                   const Scenario& scenario) {
   const double period = scenario.sim.control_period;
   const VehicleParams nominal = scenario.nominal.Resolve(scenario.vehicle);
   ControllerInstance out;
   out.name = name;
   // reads the gains (defaults where omitted), records them, and builds the controller from them
   auto build = [&](auto gains, auto make) {
-    out.gains_source = ReadGains(name, gains_path, &gains);
+    out.gains_source = ReadGains(name, given, gains_path, &gains);
     out.gains_json = GainsText(name, gains);
     out.controller = make(gains);
     return std::move(out);
@@ -726,6 +730,20 @@ ControllerInstance MakeController(const std::string& name, const std::string& ga
   std::string names;
   for (const auto& n : ControllerNames()) names += (names.empty() ? "" : ", ") + n;
   throw ConfigError("", "--controller", name, "must be one of: " + names);
+}
+
+}  // namespace
+
+void CheckJsonText(const std::string& text, const std::string& display_name) { Parse(Source{display_name, ".", text}); }
+
+ControllerInstance MakeController(const std::string& name, const std::string& gains_path, const Scenario& scenario) {
+  return BuildController(name, nullptr, gains_path, scenario);
+}
+
+ControllerInstance MakeControllerFromText(const std::string& name, const std::string& gains_text,
+                                          const std::string& display_name, const Scenario& scenario) {
+  const Source src{display_name, ".", gains_text};
+  return BuildController(name, &src, "", scenario);
 }
 
 std::string ScenarioToJson(const Scenario& sc) {

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       AddRunCommand(app),
       AddCompareCommand(app),
+      AddTuneCommand(app),
       AddPlotCommand(app),
       AddFieldsCommand(app),
   };

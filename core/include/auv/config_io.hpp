@@ -35,6 +35,11 @@ std::vector<std::string> EmbeddedScenarioNames();
 /// Text of an embedded config by its path under configs/ ("scenarios/table1.json"); empty if absent.
 std::string EmbeddedConfig(const std::string& relative_path);
 
+/// Checks that `text` is well-formed JSON with no duplicate keys and no number that overflows a
+/// double; throws ConfigError naming `display_name` and the JSON path otherwise. (For readers of
+/// other config files, e.g. the tuner's jobs.)
+void CheckJsonText(const std::string& text, const std::string& display_name);
+
 /// A controller with the gains it was built from.
 struct ControllerInstance {
   std::unique_ptr<Controller> controller;
@@ -50,6 +55,10 @@ std::vector<std::string> ControllerNames();
 /// the scenario). `gains_path` empty: the controller's default gains; otherwise a gains file
 /// {"controller": name, ...fields} whose omitted fields keep their defaults.
 ControllerInstance MakeController(const std::string& name, const std::string& gains_path, const Scenario& scenario);
+/// As MakeController, from the text of a gains object (e.g. one the tuner edited); `display_name`
+/// is used in messages. The same strict rules apply.
+ControllerInstance MakeControllerFromText(const std::string& name, const std::string& gains_text,
+                                          const std::string& display_name, const Scenario& scenario);
 
 /// JSON text of a scenario with every field resolved (for reports).
 std::string ScenarioToJson(const Scenario& scenario);

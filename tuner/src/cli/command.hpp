@@ -49,5 +49,6 @@ Command AddRunCommand(CLI::App& app);
 Command AddCompareCommand(CLI::App& app);
 Command AddPlotCommand(CLI::App& app);
 Command AddFieldsCommand(CLI::App& app);
+Command AddTuneCommand(CLI::App& app);
 
 }  // namespace auv::cli

@@ -1,0 +1,205 @@
+// The NLopt search on cheap analytic problems: known optima, bounds and log scale, constraint
+// boundaries, seeded determinism, and checkpoint replay.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "auv/tuner/optimizer.hpp"
+#include "auv/tuner/tune_job.hpp"
+
+namespace auv {
+namespace {
+
+// a shifted quadratic bowl in parameter space, with parameter 1 on a log scale
+struct Bowl {
+  TuneParameter p0{"a", "a", -1, -2.0, 3.0, false, 0.0};
+  TuneParameter p1{"b", "b", -1, 1e-4, 1.0, true, 0.5};
+  double a_opt{1.25}, b_opt{3e-3};
+  mutable int calls{0};
+  PointValue operator()(const std::vector<double>& x) const {
+    ++calls;
+    const double a = p0.ToValue(x[0]), b = p1.ToValue(x[1]);
+    const double lb = std::log10(b) - std::log10(b_opt);
+    return {(a - a_opt) * (a - a_opt) + lb * lb, {}};
+  }
+};
+
+OptimizationProblem Problem(const Bowl& bowl) {
+  OptimizationProblem p;
+  p.dimension = 2;
+  p.start = {bowl.p0.ToUnit(bowl.p0.start), bowl.p1.ToUnit(bowl.p1.start)};
+  p.evaluate = [&bowl](const std::vector<double>& x) { return bowl(x); };
+  return p;
+}
+
+TEST(TuneParameterTest, LogScaleMapsTheUnitIntervalGeometrically) {
+  const TuneParameter p{"g", "g", -1, 1e-3, 10.0, true, 1.0};
+  EXPECT_DOUBLE_EQ(p.ToValue(0.0), 1e-3);
+  EXPECT_NEAR(p.ToValue(1.0), 10.0, 1e-12);
+  EXPECT_NEAR(p.ToValue(0.5), 0.1, 1e-12);  // geometric mean of the bounds
+  EXPECT_NEAR(p.ToUnit(p.ToValue(0.3)), 0.3, 1e-12);
+  EXPECT_DOUBLE_EQ(p.ToUnit(1e-9), 0.0);  // clamped
+  EXPECT_DOUBLE_EQ(p.ToValue(2.0), p.ToValue(1.0));
+  const TuneParameter lin{"h", "h", -1, -1.0, 3.0, false, 0.0};
+  EXPECT_DOUBLE_EQ(lin.ToValue(0.25), 0.0);
+}
+
+TEST(OptimizerTest, GlobalThenLocalFindsTheKnownOptimumOfABowl) {
+  const Bowl bowl;
+  SearchOptions o;
+  o.global = "GN_CRS2_LM";
+  o.local = "LN_BOBYQA";
+  o.max_evaluations = 400;
+  o.local_xtol = 1e-10;
+  const OptimizeResult r = Optimize(Problem(bowl), o, {});
+  ASSERT_GE(r.best_index, 0);
+  EXPECT_NEAR(bowl.p0.ToValue(r.best_x[0]), bowl.a_opt, 1e-4);
+  EXPECT_NEAR(std::log10(bowl.p1.ToValue(r.best_x[1])), std::log10(bowl.b_opt), 1e-4);
+  EXPECT_LE(r.evaluations, o.max_evaluations);
+  EXPECT_EQ(r.evaluations, bowl.calls);
+  EXPECT_EQ(r.phases.size(), 2u);
+}
+
+TEST(OptimizerTest, EveryEvaluatedPointLiesInsideTheBounds) {
+  Bowl bowl;
+  bowl.a_opt = 10.0;  // outside [-2, 3]: the best value lies on the upper bound
+  SearchOptions o;
+  o.global = "GN_DIRECT_L";
+  o.local = "LN_SBPLX";
+  o.max_evaluations = 300;
+  const OptimizeResult r = Optimize(Problem(bowl), o, {});
+  for (const EvaluationRecord& e : r.history) {
+    for (const double x : e.x) {
+      EXPECT_GE(x, 0.0);
+      EXPECT_LE(x, 1.0);
+    }
+  }
+  EXPECT_NEAR(bowl.p0.ToValue(r.best_x[0]), 3.0, 1e-3);
+  EXPECT_GT(bowl.p1.ToValue(r.best_x[1]), 0.0);  // log scale never yields a non-positive value
+}
+
+TEST(OptimizerTest, EvaluationBudgetIsNeverExceeded) {
+  const Bowl bowl;
+  SearchOptions o;
+  o.starts = 3;
+  o.max_evaluations = 37;
+  const OptimizeResult r = Optimize(Problem(bowl), o, {});
+  EXPECT_EQ(r.evaluations, 37);
+  EXPECT_EQ(bowl.calls, 37);
+  EXPECT_NE(r.termination.find("budget"), std::string::npos) << r.termination;
+}
+
+// minimise x + y on [-2, 2]^2 subject to x^2 + y^2 <= 1: the optimum is on the circle at -(1, 1)/sqrt(2)
+OptimizationProblem Disc() {
+  OptimizationProblem p;
+  p.dimension = 2;
+  p.constraint_count = 1;
+  p.start = {0.75, 0.75};  // (1, 1): infeasible
+  p.evaluate = [](const std::vector<double>& u) {
+    const double x = -2 + 4 * u[0], y = -2 + 4 * u[1];
+    return PointValue{x + y, {x * x + y * y - 1.0}};
+  };
+  return p;
+}
+
+void ExpectOnTheCircle(const OptimizeResult& r, double tol) {
+  ASSERT_TRUE(r.feasible) << r.termination;
+  const double x = -2 + 4 * r.best_x[0], y = -2 + 4 * r.best_x[1];
+  EXPECT_NEAR(x * x + y * y, 1.0, tol);  // on the boundary: the constraint is active
+  EXPECT_NEAR(x, -std::sqrt(0.5), 10 * tol);
+  EXPECT_NEAR(y, -std::sqrt(0.5), 10 * tol);
+}
+
+TEST(OptimizerTest, ConstrainedToyLandsOnTheConstraintBoundaryWithCobyla) {
+  SearchOptions o;
+  o.global = "";
+  o.local = "LN_COBYLA";
+  o.max_evaluations = 400;
+  o.local_xtol = 1e-10;
+  const OptimizeResult r = Optimize(Disc(), o, {});
+  ExpectOnTheCircle(r, 1e-4);
+  EXPECT_NE(r.phases[0].find("native"), std::string::npos);
+}
+
+TEST(OptimizerTest, ConstrainedToyLandsOnTheBoundaryThroughAuglagForBobyqa) {
+  SearchOptions o;
+  o.global = "GN_ISRES";  // native constraints
+  o.local = "LN_BOBYQA";  // no constraints of its own: wrapped in AUGLAG
+  o.max_evaluations = 3000;
+  o.global_share = 0.5;
+  o.local_xtol = 1e-10;
+  const OptimizeResult r = Optimize(Disc(), o, {});
+  ExpectOnTheCircle(r, 1e-3);
+  EXPECT_NE(r.phases.back().find("AUGLAG"), std::string::npos) << r.phases.back();
+}
+
+TEST(OptimizerTest, SameSeedGivesTheSameSearchAndOtherSeedsAnother) {
+  const Bowl b1, b2, b3;
+  SearchOptions o;
+  o.global = "GN_ISRES";
+  o.max_evaluations = 120;
+  o.starts = 2;
+  const OptimizeResult r1 = Optimize(Problem(b1), o, {});
+  const OptimizeResult r2 = Optimize(Problem(b2), o, {});
+  ASSERT_EQ(r1.history.size(), r2.history.size());
+  for (std::size_t i = 0; i < r1.history.size(); ++i) EXPECT_EQ(r1.history[i].x, r2.history[i].x);
+  o.seed = 99;
+  const OptimizeResult r3 = Optimize(Problem(b3), o, {});
+  EXPECT_NE(r1.history[5].x, r3.history[5].x);
+}
+
+TEST(OptimizerTest, ReplayOfAnInterruptedSearchGivesTheUninterruptedResult) {
+  SearchOptions o;
+  o.global = "GN_CRS2_LM";
+  o.local = "LN_BOBYQA";
+  o.max_evaluations = 150;
+  o.starts = 2;
+  const Bowl full_bowl;
+  const OptimizeResult full = Optimize(Problem(full_bowl), o, {});
+
+  // stop after 40 evaluations, as on SIGINT
+  const Bowl first_bowl;
+  SearchHooks stop;
+  int seen = 0;
+  stop.on_evaluation = [&](const EvaluationRecord&, const OptimizeResult&) { ++seen; };
+  stop.stop_requested = [&] { return seen >= 40; };
+  const OptimizeResult part = Optimize(Problem(first_bowl), o, stop);
+  ASSERT_EQ(part.evaluations, 40);
+  EXPECT_NE(part.termination.find("stopped"), std::string::npos);
+
+  // resume: the 40 recorded evaluations are replayed, not recomputed
+  const Bowl resumed_bowl;
+  SearchHooks resume;
+  resume.replay = &part.history;
+  const OptimizeResult rest = Optimize(Problem(resumed_bowl), o, resume);
+  EXPECT_EQ(rest.replayed, 40);
+  EXPECT_EQ(rest.replay_mismatch_at, -1);
+  EXPECT_EQ(resumed_bowl.calls, full.evaluations - 40);
+  EXPECT_EQ(rest.evaluations, full.evaluations);
+  EXPECT_EQ(rest.best_x, full.best_x);
+  EXPECT_EQ(rest.best.objective, full.best.objective);
+}
+
+TEST(OptimizerTest, BetterPrefersFeasibleThenLowerObjective) {
+  const PointValue feasible{5.0, {-1.0}}, infeasible{1.0, {0.5}}, more_infeasible{0.0, {2.0}}, lower{4.0, {0.0}};
+  EXPECT_TRUE(Better(feasible, infeasible, 1e-9));
+  EXPECT_FALSE(Better(infeasible, feasible, 1e-9));
+  EXPECT_TRUE(Better(infeasible, more_infeasible, 1e-9));
+  EXPECT_TRUE(Better(lower, feasible, 1e-9));
+}
+
+TEST(OptimizerTest, RejectsUnknownAlgorithms) {
+  const Bowl bowl;
+  SearchOptions o;
+  o.global = "GN_NOPE";
+  EXPECT_THROW(Optimize(Problem(bowl), o, {}), std::invalid_argument);
+  o.global = "LN_BOBYQA";  // a local one in the global slot
+  EXPECT_THROW(Optimize(Problem(bowl), o, {}), std::invalid_argument);
+  EXPECT_TRUE(SupportsConstraints("LN_COBYLA"));
+  EXPECT_FALSE(SupportsConstraints("LN_BOBYQA"));
+}
+
+}  // namespace
+}  // namespace auv

@@ -1,0 +1,225 @@
+// Tuning jobs: every bad job is rejected by the reader (before any simulation) with the JSON path,
+// and the objective's scoring and aggregation follow the documented formulas.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "auv/fields.hpp"
+#include "auv/tuner/tune.hpp"
+#include "auv/tuner/tune_job.hpp"
+
+namespace auv {
+namespace {
+
+using nlohmann::json;
+
+const std::string kDir = std::string(AUV_TEST_DATA) + "/tune";
+
+json GoodJob() {
+  std::ifstream in(kDir + "/job.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return json::parse(ss.str());
+}
+
+TuneJob Parse(const json& j) { return ParseTuneJob(j.dump(), "job.json", kDir); }
+
+// the job must be rejected with an error naming `path` and containing `rule`
+void ExpectRejected(const json& j, const std::string& path, const std::string& rule) {
+  try {
+    Parse(j);
+    FAIL() << "accepted a bad job; expected an error at " << path;
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "job.json");
+    EXPECT_EQ(e.path(), path) << e.what();
+    EXPECT_NE(std::string(e.what()).find(rule), std::string::npos) << e.what();
+  }
+}
+
+TEST(TuneJobTest, TheTestJobLoadsWithItsDefaults) {
+  const TuneJob job = Parse(GoodJob());
+  EXPECT_EQ(job.controller, "gappc");
+  ASSERT_EQ(job.parameters.size(), 3u);
+  EXPECT_EQ(job.parameters[0].field, "k1");
+  EXPECT_EQ(job.parameters[0].index, 0);
+  EXPECT_TRUE(job.parameters[0].log);
+  EXPECT_DOUBLE_EQ(job.parameters[0].start, 1.0);  // the paper's k1[0]
+  EXPECT_EQ(job.parameters[2].index, -1);
+  EXPECT_EQ(job.training.size(), 2u);
+  EXPECT_EQ(job.validation.size(), 2u);
+  EXPECT_EQ(job.objective.aggregate, Aggregate::kMean);
+  EXPECT_EQ(job.search.max_evaluations, 24);
+}
+
+TEST(TuneJobTest, GainsWithChangesOnlyTheSearchedComponents) {
+  const TuneJob job = Parse(GoodJob());
+  const json start = json::parse(job.start_gains_json);
+  const json g = json::parse(job.GainsWith({2.5, 0.3, 1.1}));
+  EXPECT_EQ(g["k1"][0].get<double>(), 2.5);
+  EXPECT_EQ(g["k1"][1], start["k1"][1]);
+  EXPECT_EQ(g["k_rho"][0].get<double>(), 0.3);
+  EXPECT_EQ(g["u_v"].get<double>(), 1.1);
+  json rest = g, rest_start = start;
+  for (json* x : {&rest, &rest_start}) {
+    (*x)["k1"][0] = 0;
+    (*x)["k_rho"][0] = 0;
+    (*x)["u_v"] = 0;
+  }
+  EXPECT_EQ(rest, rest_start);
+}
+
+TEST(TuneJobTest, GeneratedSetsAreSeededAndDrawInsideTheirRanges) {
+  json j = GoodJob();
+  j["validation"]["generated"]["count"] = 20;
+  const TuneJob a = Parse(j), b = Parse(j);
+  for (std::size_t i = 0; i < a.validation.size(); ++i) {
+    const CurrentParams& c = a.validation[i].scenario.current;
+    EXPECT_GE(c.speed, 0.1);
+    EXPECT_LE(c.speed, 0.6);
+    EXPECT_GE(c.beta_deg, 0.0);
+    EXPECT_LE(c.beta_deg, 360.0);
+    EXPECT_EQ(c.speed, b.validation[i].scenario.current.speed);  // same seed, same draws
+  }
+  j["validation"]["generated"]["seed"] = 6;
+  EXPECT_NE(Parse(j).validation[0].scenario.current.speed, a.validation[0].scenario.current.speed);
+}
+
+TEST(TuneJobTest, RejectsAnUnknownParameterName) {
+  json j = GoodJob();
+  j["parameters"][1]["name"] = "k_nope";
+  ExpectRejected(j, "/parameters/1/name", "is not a field of the gappc gains");
+}
+
+TEST(TuneJobTest, RejectsAVectorFieldWithoutAnIndexAndAnIndexOutOfRange) {
+  json j = GoodJob();
+  j["parameters"][0]["name"] = "k1";
+  ExpectRejected(j, "/parameters/0/name", "name one component");
+  j["parameters"][0]["name"] = "k1[3]";
+  ExpectRejected(j, "/parameters/0/name", "index out of range");
+  j["parameters"][0]["name"] = "u_v[0]";
+  ExpectRejected(j, "/parameters/0/name", "scalar field");
+}
+
+TEST(TuneJobTest, RejectsReversedBoundsAndANonPositiveLogBound) {
+  json j = GoodJob();
+  j["parameters"][2]["lower"] = 2.0;  // upper is 1.6
+  ExpectRejected(j, "/parameters/2/upper", "must be greater than lower");
+  j = GoodJob();
+  j["parameters"][0]["lower"] = 0.0;
+  ExpectRejected(j, "/parameters/0/lower", "log scale");
+}
+
+TEST(TuneJobTest, RejectsBoundsThatLeaveTheGainsRules) {
+  json j = GoodJob();
+  j["parameters"][1]["name"] = "xi_eps";  // xi_eps must lie in (0, 1)
+  j["parameters"][1]["upper"] = 2.0;
+  ExpectRejected(j, "/parameters", "corner of the search box");
+}
+
+TEST(TuneJobTest, RejectsAnEmptyScenarioSet) {
+  json j = GoodJob();
+  j["training"]["scenarios"] = json::array();
+  ExpectRejected(j, "/training", "empty scenario set");
+  j["training"] = json::object();
+  ExpectRejected(j, "/training", "empty scenario set");
+  j.erase("training");
+  ExpectRejected(j, "/training", "is required");
+}
+
+TEST(TuneJobTest, RejectsAMissingScenarioFileNamingTheEntry) {
+  json j = GoodJob();
+  j["training"]["scenarios"][1] = "no_such_scenario.json";
+  ExpectRejected(j, "/training/scenarios/1", "cannot be loaded");
+}
+
+TEST(TuneJobTest, RejectsAnUnknownMetricInTheObjectiveAndTheConstraints) {
+  json j = GoodJob();
+  j["objective"]["terms"]["e_x"] = 1.0;
+  ExpectRejected(j, "/objective/terms/e_x", "unknown metric");
+  j = GoodJob();
+  j["constraints"] = json::array({{{"metric", "L2_tau4"}, {"max", 35}}});
+  ExpectRejected(j, "/constraints/0/metric", "unknown metric");
+}
+
+TEST(TuneJobTest, RejectsAnUnknownAlgorithm) {
+  json j = GoodJob();
+  j["search"]["global"] = "GN_MAGIC";
+  ExpectRejected(j, "/search/global", "unknown global algorithm");
+  j = GoodJob();
+  j["search"]["local"] = "GN_CRS2_LM";
+  ExpectRejected(j, "/search/local", "unknown local algorithm");
+}
+
+TEST(TuneJobTest, RejectsUnknownFieldsWrongTypesAndNonFiniteNumbers) {
+  json j = GoodJob();
+  j["search"]["max_evals"] = 10;
+  ExpectRejected(j, "/search/max_evals", "not a known field");
+  j = GoodJob();
+  j["search"]["max_evaluations"] = "many";
+  ExpectRejected(j, "/search/max_evaluations", "integer");
+  j = GoodJob();
+  j["objective"]["aggregate"] = "median";
+  ExpectRejected(j, "/objective/aggregate", "mean");
+  std::string text = GoodJob().dump();
+  text.replace(text.find("\"lower\":0.2"), 11, "\"lower\":1e999");
+  try {
+    ParseTuneJob(text, "job.json", kDir);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "/parameters/0/lower") << e.what();
+  }
+}
+
+// scoring: per-scenario weighted normalised sums, and the three aggregates
+TEST(TuneObjectiveTest, ScoresAggregateByMeanWorstAndCvar) {
+  json j = GoodJob();
+  j["objective"]["terms"] = {{"e_b", 2.0}};
+  j["objective"]["normalize"] = false;
+  TuneJob job = Parse(j);
+  std::vector<ScenarioRun> runs(4);
+  const double e_b[] = {1.0, 4.0, 2.0, 3.0};
+  for (int i = 0; i < 4; ++i) {
+    runs[i].scenario = "s" + std::to_string(i);
+    runs[i].duration = runs[i].t_end = 80;
+    runs[i].metrics.e_b = e_b[i];
+  }
+  const TuneObjective mean(job, 1, runs);
+  std::vector<ScenarioRun> r = runs;
+  EXPECT_DOUBLE_EQ(mean.Evaluate(&r).objective, 2.0 * 2.5);
+  EXPECT_DOUBLE_EQ(r[1].score, 8.0);
+  job.objective.aggregate = Aggregate::kWorst;
+  EXPECT_DOUBLE_EQ(TuneObjective(job, 1, runs).Evaluate(&r).objective, 8.0);
+  job.objective.aggregate = Aggregate::kCvar;
+  job.objective.cvar_alpha = 0.5;  // mean of the worst half: (8 + 6) / 2
+  EXPECT_DOUBLE_EQ(TuneObjective(job, 1, runs).Evaluate(&r).objective, 7.0);
+}
+
+TEST(TuneObjectiveTest, ADivergedRunScoresAFinitePenaltyWorseThanAnyCompletedRun) {
+  json j = GoodJob();
+  j["objective"]["divergence_penalty"] = 100.0;
+  j["constraints"] = json::array({{{"metric", "L2_tau23"}, {"max", 35}}});
+  const TuneJob job = Parse(j);
+  std::vector<ScenarioRun> runs(2);
+  for (ScenarioRun& r : runs) {
+    r.duration = r.t_end = 80;
+    r.metrics.e_b = r.metrics.E_2 = 1e6;  // terrible, but completed
+  }
+  const TuneObjective objective(job, 1, runs);
+  std::vector<ScenarioRun> r = runs;
+  objective.Evaluate(&r);
+  EXPECT_LE(r[0].score, 50.0);  // capped below the penalty of a run that fails at the end
+  r[1].outcome = Outcome::kNonFiniteState;
+  r[1].t_end = 20;  // failed after a quarter of the run
+  const PointValue v = objective.Evaluate(&r);
+  EXPECT_DOUBLE_EQ(r[1].score, 100.0 * (1 - 0.5 * 0.25));
+  EXPECT_TRUE(std::isfinite(v.objective));
+  EXPECT_GT(v.constraints[0], 0.0);  // a diverged set violates every constraint
+}
+
+}  // namespace
+}  // namespace auv

@@ -1,0 +1,113 @@
+#pragma once
+/// @file tune.hpp
+/// `auvtune tune`: the objective of a tuning job (gains -> simulations -> one number and the
+/// constraint values), its search, checkpoints, and the tuned-gains file and reports.
+///
+/// Per training scenario i with completed run, score_i = sum_m w_m * metric_m,i / n_m, where n_m is
+/// the training mean of metric m at the starting gains (1 when `normalize` is off). A run that
+/// diverged at time t scores P (1 - t / (2 T)), P the divergence penalty and T the duration, so it
+/// is finite, worse than any completed run, and worse the earlier it fails. The objective is the
+/// mean, worst or CVaR_alpha of the scores; constraint k is (aggregate of metric_k - max_k) / max_k
+/// (P when any training run diverged). Scenarios of one evaluation run in parallel, and their
+/// results are combined in set order, so the outcome does not depend on the thread count.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "auv/tuner/optimizer.hpp"
+#include "auv/tuner/tune_job.hpp"
+
+namespace auv {
+
+/// One simulated scenario of an evaluation.
+struct ScenarioRun {
+  std::string scenario;
+  Outcome outcome{Outcome::kCompleted};
+  bool invalid_gains{false};  // the gains failed the controller's validation (scored as diverged at t = 0)
+  std::string message;
+  double t_end{0};     // s, last sample
+  double duration{0};  // s, the scenario's planned duration
+  Metrics metrics;
+  double score{0};
+};
+
+/// Runs `f(i)` for i in [0, count) on `threads` threads (0: one per core). Exceptions propagate.
+void ParallelFor(int count, int threads, const std::function<void(int)>& f);
+
+/// Simulates `gains_json` (a full gains object for job.controller) on every scenario of `set`.
+std::vector<ScenarioRun> RunGains(const TuneJob& job, const std::string& gains_json, const std::vector<JobScenario>& set,
+                                  int threads);
+
+/// The job's objective over the unit cube; also the scorer of reported runs.
+class TuneObjective {
+ public:
+  /// `start_runs`: the training runs at the starting gains (normalizers, relative constraints).
+  TuneObjective(const TuneJob& job, int threads, std::vector<ScenarioRun> start_runs);
+  /// Runs the training set at the gains of `unit_x`; the runs are kept until the next call.
+  PointValue operator()(const std::vector<double>& unit_x) const;
+  const std::vector<ScenarioRun>& last_runs() const { return last_runs_; }
+  /// Scores runs in place and returns the objective and constraints they give. Relative
+  /// constraints compare run i with training start run i, so they apply to the training set only
+  /// (on other sets they are reported as NaN).
+  PointValue Evaluate(std::vector<ScenarioRun>* runs) const;
+  const std::vector<double>& normalizers() const { return normalizers_; }
+
+ private:
+  double Score(const ScenarioRun& r) const;
+  const TuneJob& job_;
+  int threads_;
+  std::vector<ScenarioRun> start_runs_;
+  std::vector<double> normalizers_;
+  mutable std::vector<ScenarioRun> last_runs_;  // written by operator() (called from the search thread only)
+};
+
+/// Per-term normalizers from runs at the starting gains: the mean over completed runs (1 if none or zero).
+std::vector<double> Normalizers(const TuneJob& job, const std::vector<ScenarioRun>& start_runs);
+
+/// A set of gains evaluated on the training and validation sets.
+struct GainsEvaluation {
+  std::string label;       // "start", "tuned", or a reference's label
+  std::string gains_json;
+  std::vector<ScenarioRun> training, validation;
+  PointValue training_value;   // objective and constraints on the training set
+  PointValue validation_value; // the same aggregate on the validation set (empty when no set)
+};
+
+struct TuneOptions {
+  int threads{0};  // 0: one per core
+  /// Called after each evaluation with its record, the best so far, and the training runs it
+  /// simulated (nullptr when the evaluation was replayed from a checkpoint).
+  std::function<void(const EvaluationRecord&, const OptimizeResult&, const std::vector<ScenarioRun>*)> on_evaluation;
+  std::function<bool()> stop_requested;
+  const std::vector<EvaluationRecord>* replay{nullptr};  // resume
+  double elapsed_before_s{0};
+};
+
+struct TuneResult {
+  OptimizeResult search;
+  std::vector<double> normalizers;
+  std::vector<double> best_values;  // parameter values
+  std::vector<GainsEvaluation> evaluations;  // start, tuned, references (empty when interrupted)
+  bool interrupted{false};
+  int threads{1};
+  double wall_time_s{0};
+};
+
+/// Evaluates the start gains, searches, then evaluates the start, tuned and reference gains on
+/// the training and validation sets.
+TuneResult RunTune(const TuneJob& job, const TuneOptions& options);
+
+/// The tuned gains file: the full gains object (usable by `run --gains` and suites).
+std::string TunedGainsJson(const TuneJob& job, const std::vector<double>& values, const std::string& note);
+/// The JSON report (stamped "tune"): job, search, constraint handling, parameters, metrics, convergence.
+std::string TuneReportJson(const TuneJob& job, const TuneResult& result);
+/// Markdown summary of the report.
+std::string TuneSummaryMarkdown(const TuneJob& job, const TuneResult& result);
+
+/// Checkpoint of a search in progress: the job's hash, the evaluations so far, the best gains.
+std::string CheckpointJson(const TuneJob& job, const OptimizeResult& partial, double elapsed_s);
+/// Reads a checkpoint for `job`; throws ConfigError if it is malformed or belongs to another job.
+std::vector<EvaluationRecord> ReadCheckpoint(const std::string& path, const TuneJob& job, double* elapsed_s);
+
+}  // namespace auv
