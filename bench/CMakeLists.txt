@@ -1,2 +1,3 @@
-add_executable(auv_bench bench_core.cpp)
-target_link_libraries(auv_bench PRIVATE auv::core benchmark::benchmark auv_warnings)
+add_executable(auv_bench bench_core.cpp bench_tune.cpp)
+target_link_libraries(auv_bench PRIVATE auv::core auv::tuner benchmark::benchmark auv_warnings)
+target_compile_definitions(auv_bench PRIVATE AUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -562,13 +562,20 @@ Suite ParseSuiteSource(const Source& src) {
     if (std::find(known.begin(), known.end(), c.name) == known.end()) {
       throw cr.Error("name", "\"" + c.name + "\"", "must be a known controller");
     }
+    c.label = cr.String("label", c.name);
+    const bool label_ok = !c.label.empty() && std::all_of(c.label.begin(), c.label.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+    });
+    if (!label_ok) throw cr.Error("label", "\"" + c.label + "\"", "must match [A-Za-z0-9_-]+ (it names figure files)");
     const std::string gains = cr.String("gains", "");
     if (!gains.empty()) {
       ReadReference(src, at + "/gains", gains);  // exists, or fails here naming the suite
       c.gains_path = ResolvedPath(src, gains);
     }
     for (const SuiteController& prev : suite.controllers) {
-      if (prev.name == c.name) throw cr.Error("name", "\"" + c.name + "\"", "controller listed twice in the suite");
+      if (prev.label == c.label) {
+        throw cr.Error("label", "\"" + c.label + "\"", "label used twice in the suite (give each entry its own \"label\")");
+      }
     }
     cr.Finish();
     suite.controllers.push_back(c);
@@ -592,9 +599,9 @@ Suite ParseSuiteSource(const Source& src) {
     s.scenario = ParseScenarioSource(scen);
     auto check_controller = [&](const Reader& rr, const char* field, const std::string& n) {
       for (const SuiteController& c : suite.controllers) {
-        if (c.name == n) return;
+        if (c.label == n) return;
       }
-      throw rr.Error(field, "\"" + n + "\"", "must name a controller of this suite");
+      throw rr.Error(field, "\"" + n + "\"", "must name a controller label of this suite");
     };
     if (const json* p = sr.Take("paper")) {
       Reader pr(*p, src.display, at + "/paper", false);

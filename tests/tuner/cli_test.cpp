@@ -114,7 +114,7 @@ TEST(CliTest, ReferencedFilesGainsSuitesAndLogsAreCheckedToo) {
       {"run table1 -c gappc -g " + gains_type, gains_type + ": /k2/1: must be a number (got \"a\")"},
       {"run table1 -c ppc -g " + gains_len, gains_len + ": /l1: must be an array of 3 numbers"},
       {"run table1 -c ppc -g " + dir + "/no_gains.json", "no_gains.json: cannot open file"},
-      {"compare " + suite + " --out " + dir + "/never", suite + ": /scenarios/0/claims/0/controller: must name a controller of this suite"},
+      {"compare " + suite + " --out " + dir + "/never", suite + ": /scenarios/0/claims/0/controller: must name a controller label of this suite"},
       {"compare " + suite_table + " --out " + dir + "/never", suite_table + ": /scenarios/0/table: must match"},
       {"plot " + csv, csv + ": line 3, column 2: every cell must be a number (got \"abc\")"},
       {"run table1 --report " + dir + "/no/such/folder/r.json", "--report: the output folder"},

@@ -126,3 +126,30 @@ TEST(TuneCliTest, BadJobExitsTwoWithThePathAndWritesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CompareCliTest, SuiteCanListOneControllerTwiceUnderDifferentLabels) {
+  const std::string dir = std::string(AUV_TEST_DATA) + "/tune/";
+  const std::string gains = std::string(AUV_SOURCE_DIR) + "/configs/gains/gappc.paper.json";
+  json suite = {{"name", "labels"},
+                {"controllers", {{{"name", "gappc"}, {"gains", gains}},
+                                 {{"name", "gappc"}, {"label", "gappc_defaults"}}}},
+                {"scenarios", {{{"table", "short"}, {"scenario", dir + "short_a.json"}}}}};
+  const std::string out = FreshDir("labels");
+  const Result r = RunAuvtune("compare " + Write("labels.json", suite.dump()) + " -q --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const json t = json::parse(Slurp(out + "/short.json"));
+  ASSERT_EQ(t["runs"].size(), 2u);
+  EXPECT_EQ(t["runs"][0]["label"], "gappc");
+  EXPECT_EQ(t["runs"][1]["label"], "gappc_defaults");
+  EXPECT_EQ(t["runs"][1]["controller"], "gappc");
+  EXPECT_NE(Slurp(out + "/short.md").find("| gappc_defaults |"), std::string::npos);
+
+  suite["controllers"][1].erase("label");  // now both are "gappc"
+  const Result dup = RunAuvtune("compare " + Write("labels_dup.json", suite.dump()) + " -q --out " + out);
+  EXPECT_EQ(dup.code, 2) << dup.out;
+  EXPECT_NE(dup.out.find("/controllers/1/label"), std::string::npos) << dup.out;
+}
+
+}  // namespace

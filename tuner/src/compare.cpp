@@ -106,7 +106,7 @@ std::vector<ClaimRow> EvaluateClaims(const TableResult& table) {
 
 const RunRecord* TableResult::Find(const std::string& controller) const {
   for (const RunRecord& r : runs) {
-    if (r.controller == controller) return &r;
+    if (r.label == controller) return &r;
   }
   return nullptr;
 }
@@ -132,6 +132,7 @@ CompareResult RunSuite(const Suite& suite, const CompareOptions& options) {
       t.record.scenario = sc.name;
       t.record.scenario_json = ScenarioToJson(sc);
       t.record.controller = ci.name;
+      t.record.label = c.label;
       t.record.gains_json = ci.gains_json;
       t.record.gains_source = ci.gains_source;
       tasks.push_back(std::move(t));
@@ -203,8 +204,8 @@ std::string TableMarkdown(const Suite& suite, const TableResult& table) {
   for (int i = 0; i < 5; ++i) md += "---:|---:|";
   md += "---|\n";
   for (const RunRecord& r : table.runs) {
-    md += "| " + DisplayName(r.controller) + " |";
-    const auto p = ss.paper.find(r.controller);
+    md += "| " + DisplayName(r.label) + " |";
+    const auto p = ss.paper.find(r.label);
     for (int i = 0; i < 5; ++i) {
       md += " " + Fmt(MetricByName(r.metrics, kMetrics[i]), kPrecision[i]) + " | " +
             (p == ss.paper.end() ? "–" : Fmt(PaperByName(p->second, kMetrics[i]), kPrecision[i])) + " |";

@@ -16,6 +16,7 @@ std::string RunReportJson(const RunRecord& r) {
   StampReport("run", r.scenario_json + r.controller + r.gains_json, r.wall_time_s, &j);
   j["scenario"] = json::parse(r.scenario_json);
   j["controller"] = r.controller;
+  j["label"] = r.label.empty() ? r.controller : r.label;
   j["gains"] = json::parse(r.gains_json);
   j["gains_source"] = r.gains_source;
   j["outcome"] = OutcomeName(r.outcome);
@@ -38,13 +39,13 @@ std::string Cell(double x, int prec) {
 std::string MetricsTable(const std::vector<RunRecord>& records) {
   char line[256];
   std::string out;
-  std::snprintf(line, sizeof(line), "%-10s %-8s %9s %9s %9s %10s %10s %9s %9s  %s\n", "scenario", "control", "e_l[m]",
+  std::snprintf(line, sizeof(line), "%-10s %-14s %9s %9s %9s %10s %10s %9s %9s  %s\n", "scenario", "control", "e_l[m]",
                 "e_b[m]", "E_2[m]", "L2tau1[N]", "L2tau23", "max_e[m]", "settle[s]", "outcome");
   out += line;
   for (const RunRecord& r : records) {
     const Metrics& m = r.metrics;
-    std::snprintf(line, sizeof(line), "%-10s %-8s %9s %9s %9s %10s %10s %9s %9s  %s\n", r.scenario.c_str(),
-                  r.controller.c_str(), Cell(m.e_l, 4).c_str(), Cell(m.e_b, 4).c_str(), Cell(m.E_2, 4).c_str(),
+    std::snprintf(line, sizeof(line), "%-10s %-14s %9s %9s %9s %10s %10s %9s %9s  %s\n", r.scenario.c_str(),
+                  (r.label.empty() ? r.controller : r.label).c_str(), Cell(m.e_l, 4).c_str(), Cell(m.e_b, 4).c_str(), Cell(m.E_2, 4).c_str(),
                   Cell(m.L2_tau1, 2).c_str(), Cell(m.L2_tau23, 2).c_str(), Cell(m.max_error, 3).c_str(),
                   Cell(m.settling_time, 1).c_str(), OutcomeName(r.outcome));
     out += line;

@@ -30,6 +30,7 @@ struct RankClaim {
 };
 
 struct SuiteController {
+  std::string label;       // row name in tables, claims and paper values (default: the controller name)
   std::string name;        // controller name (MakeController)
   std::string gains_path;  // resolved gains file ("" = built-in defaults)
 };

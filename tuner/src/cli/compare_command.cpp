@@ -56,9 +56,9 @@ int Compare(const CompareArgs& a) {
     if (a.figures) {
       for (std::size_t i = 0; i < t.runs.size(); ++i) {
         const RunRecord& r = t.runs[i];
-        files.emplace_back((fs::path(a.out) / "figures" / (t.scenario->table + "_" + r.controller + ".svg")).string(),
+        files.emplace_back((fs::path(a.out) / "figures" / (t.scenario->table + "_" + r.label + ".svg")).string(),
                            PlotSvg(t.logs[i], DefaultPanels(),
-                                        t.scenario->table + " / " + r.controller + " (" + OutcomeName(r.outcome) + ")",
+                                        t.scenario->table + " / " + r.label + " (" + OutcomeName(r.outcome) + ")",
                                         1000));
       }
     }

@@ -14,6 +14,7 @@ struct RunRecord {
   std::string scenario;       // scenario name
   std::string scenario_json;  // the resolved scenario (ScenarioToJson)
   std::string controller;     // controller name
+  std::string label;          // row name in a suite (default: the controller name)
   std::string gains_json;     // the effective gains
   std::string gains_source;   // file or "defaults"
   Outcome outcome{Outcome::kCompleted};
