@@ -1,5 +1,7 @@
 #include "auv/vehicle_model.hpp"
 
+#include "auv/vehicle_dynamics-inl.hpp"
+
 #include <cmath>
 
 namespace auv {
@@ -38,8 +40,30 @@ void VehicleParams::Validate() const {
   }
 }
 
-VehicleModel::VehicleModel(const VehicleParams& params)
-    : params_(params), pitch_munk_sign_(params.pitch_munk == VehicleParams::PitchMunk::kKirchhoff ? 1.0 : -1.0) {
+DynamicsCoefficients<double> CoefficientsOf(const VehicleParams& p) {
+  DynamicsCoefficients<double> c;
+  c.m11 = p.m11;
+  c.m22 = p.m22;
+  c.m33 = p.m33;
+  c.m55 = p.m55;
+  c.m66 = p.m66;
+  c.Xu = p.Xu;
+  c.Yv = p.Yv;
+  c.Zw = p.Zw;
+  c.Mq = p.Mq;
+  c.Nr = p.Nr;
+  c.Xuu = p.Xuu;
+  c.Yvv = p.Yvv;
+  c.Zww = p.Zww;
+  c.Mqq = p.Mqq;
+  c.Nrr = p.Nrr;
+  c.w_minus_b = p.W - p.B;
+  c.restoring = p.restoring();
+  c.pitch_munk_sign = p.pitch_munk == VehicleParams::PitchMunk::kKirchhoff ? 1.0 : -1.0;
+  return c;
+}
+
+VehicleModel::VehicleModel(const VehicleParams& params) : params_(params), coeffs_(CoefficientsOf(params)) {
   params_.Validate();
 }
 
@@ -47,28 +71,7 @@ void VehicleModel::CalcDerivatives(const State& x,
                                    const Input& tau,
                                    const Eigen::Vector3d& c_ned,
                                    State* xdot) const {
-  const VehicleParams& p = params_;
-  const double theta = x[kTheta], psi = x[kPsi];
-  const double u = x[kU], v = x[kV], w = x[kW], q = x[kQ], r = x[kR];
-  const double ct = std::cos(theta), st = std::sin(theta);
-  const double cp = std::cos(psi), sp = std::sin(psi);
-
-  // kinematics: eta_1_dot = R(theta, psi) nu_1 + c_ned
-  (*xdot)[kX] = cp * ct * u - sp * v + cp * st * w + c_ned[0];
-  (*xdot)[kY] = sp * ct * u + cp * v + sp * st * w + c_ned[1];
-  (*xdot)[kZ] = -st * u + ct * w + c_ned[2];
-  // kinematics: theta_dot = q, psi_dot = r / cos(theta)
-  (*xdot)[kTheta] = q;
-  (*xdot)[kPsi] = r / ct;
-
-  // dynamics: Kirchhoff added-mass terms, drag opposing motion, restoring moment (SPEC 1.3)
-  (*xdot)[kU] = (p.m22 * v * r - p.m33 * w * q - p.Xu * u - p.Xuu * std::abs(u) * u + tau[0]) / p.m11;
-  (*xdot)[kV] = (-p.m11 * u * r - p.Yv * v - p.Yvv * std::abs(v) * v) / p.m22;
-  (*xdot)[kW] = (p.m11 * u * q - p.Zw * w - p.Zww * std::abs(w) * w + (p.W - p.B) * ct) / p.m33;
-  (*xdot)[kQ] = (pitch_munk_sign_ * (p.m33 - p.m11) * u * w - p.Mq * q - p.Mqq * std::abs(q) * q -
-                 p.restoring() * st + tau[1]) /
-                p.m55;
-  (*xdot)[kR] = (-(p.m22 - p.m11) * u * v - p.Nr * r - p.Nrr * std::abs(r) * r + tau[2]) / p.m66;
+  CalcVehicleDerivatives(coeffs_, x.data(), tau.data(), c_ned.data(), xdot->data());
 }
 
 double VehicleModel::KineticEnergy(const State& x) const {

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "auv/state.hpp"
+#include "auv/vehicle_dynamics.hpp"
 #include "auv/vehicle_params.hpp"
 
 namespace auv {
@@ -21,7 +22,13 @@ namespace auv {
 /// @f]
 /// and kinematics eta_1_dot = R(theta, psi) [u, v, w] + c_ned, theta_dot = q, psi_dot = r / cos(theta).
 /// `c_ned` is the NED velocity the ocean current adds to the ground velocity (see current.hpp).
-/// The model holds no time, current, controller or integrator; it never allocates.
+/// The model holds no time, current, controller or integrator; it never allocates. The equations
+/// are evaluated by CalcVehicleDerivatives<double> (vehicle_dynamics.hpp), the template the
+/// model fitter differentiates, so there is one model.
+/// The coefficients of `params` as CalcVehicleDerivatives takes them (W - B and z_G W - z_B B
+/// combined, the pitch-Munk option as a sign).
+DynamicsCoefficients<double> CoefficientsOf(const VehicleParams& params);
+
 class VehicleModel {
  public:
   /// Validates `params` (throws ConfigError).
@@ -41,7 +48,7 @@ class VehicleModel {
 
  private:
   VehicleParams params_;
-  double pitch_munk_sign_;  // +1 Kirchhoff, -1 MATLAB (VehicleParams::pitch_munk)
+  DynamicsCoefficients<double> coeffs_;  // CoefficientsOf(params_)
 };
 
 }  // namespace auv
