@@ -29,6 +29,7 @@ add_library(auv_warnings INTERFACE)
 target_compile_options(auv_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 add_subdirectory(core)
+add_subdirectory(fitter)
 add_subdirectory(tuner)
 if(AUVTUNE_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -25,7 +25,14 @@ auv_test_executable(core_tests
     core/controller_properties_test.cpp
 )
 
+auv_test_executable(fitter_tests
+    fitter/fit_test.cpp
+    fitter/ident_log_test.cpp
+    fitter/vehicle_dynamics_test.cpp)
+target_link_libraries(fitter_tests PRIVATE auv::fitter Ceres::ceres)
+
 auv_test_executable(tuner_tests
-    tuner/cli_test.cpp)
+    tuner/cli_test.cpp
+    tuner/fit_cli_test.cpp)
 target_link_libraries(tuner_tests PRIVATE auv::tuner)
 add_dependencies(tuner_tests auvtune)

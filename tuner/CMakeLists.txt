@@ -20,8 +20,10 @@ add_executable(auvtune
     src/main.cpp
     src/cli/command.cpp
     src/cli/compare_command.cpp
+    src/cli/excite_command.cpp
     src/cli/fields_command.cpp
+    src/cli/fit_command.cpp
     src/cli/plot_command.cpp
     src/cli/run_command.cpp)
 target_include_directories(auvtune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(auvtune PRIVATE auv::tuner auv::core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads auv_warnings)
+target_link_libraries(auvtune PRIVATE auv::tuner auv::fitter auv::core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads auv_warnings)

@@ -1,0 +1,25 @@
+#pragma once
+// Integral equation-error regression (internal to the fitter): the initial guess of the
+// output-error fit, linear least squares with Eigen only.
+
+#include <array>
+#include <vector>
+
+#include "auv/fitter/fit_options.hpp"
+#include "auv/fitter/ident_log.hpp"
+
+namespace auv::internal {
+
+/// Integrates each equation of motion of SPEC 1.3 over intervals of `interval_s` (trapezoid rule),
+/// e.g. m11 (u_b - u_a) - m22 \int v r + m33 \int w q + X_u \int u + X_uu \int |u| u = \int tau_1,
+/// which is linear in the parameters and needs no differentiated data, stacks the five equations
+/// of every interval and solves for the free parameters (fixed ones move to the right-hand side).
+/// Estimates that break the bounds (not > 0, m22 or m33 not > m11) fall back to `initial`.
+std::array<double, kNumFitParams> EquationErrorEstimate(const std::vector<IdentLog>& logs,
+                                                        const std::array<double, kNumFitParams>& initial,
+                                                        const std::array<bool, kNumFitParams>& fixed,
+                                                        double w_minus_b,
+                                                        double pitch_munk_sign,
+                                                        double interval_s);
+
+}  // namespace auv::internal

@@ -1,0 +1,404 @@
+// The multiple-shooting output-error fit. Every Ceres template of the project is instantiated in
+// this file (autodiff compile time).
+
+#include "auv/fitter/fit.hpp"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "auv/angles.hpp"
+#include "auv/integrator.hpp"
+#include "auv/plant.hpp"
+#include "auv/vehicle_dynamics-inl.hpp"
+#include "auv/vehicle_model.hpp"
+#include "equation_error.hpp"
+
+namespace auv {
+namespace {
+
+// free start state of a window: theta, psi, u, v, w, q, r (state indices 3..9)
+constexpr int kStartSize = 7;
+constexpr int kFirstChannel = kTheta;
+
+inline double ScalarPart(double x) { return x; }
+template <typename T, int N>
+double ScalarPart(const ceres::Jet<T, N>& j) {
+  return j.a;
+}
+
+struct ResidualSettings {
+  std::array<double, kNumFitChannels> inv_sigma{};
+  FitOptions::Loss loss{FitOptions::Loss::kNone};
+  double scale{1.0};  // robust-loss scale (in residual units, i.e. sigmas)
+  double w_minus_b{0.0};
+  double pitch_munk_sign{1.0};
+};
+
+// the Ceres block: [m11, m22 - m11, m33 - m11, m55, m66, Xu, Xuu, Yv, Yvv, Zw, Zww, Mq, Mqq, Nr, Nrr, restoring],
+// so that m22, m33 > m11 are lower bounds
+template <typename T>
+DynamicsCoefficients<T> Coefficients(const T* p, const ResidualSettings& s) {
+  DynamicsCoefficients<T> c;
+  c.m11 = p[0];
+  c.m22 = p[0] + p[1];
+  c.m33 = p[0] + p[2];
+  c.m55 = p[3];
+  c.m66 = p[4];
+  c.Xu = p[5];
+  c.Xuu = p[6];
+  c.Yv = p[7];
+  c.Yvv = p[8];
+  c.Zw = p[9];
+  c.Zww = p[10];
+  c.Mq = p[11];
+  c.Mqq = p[12];
+  c.Nr = p[13];
+  c.Nrr = p[14];
+  c.restoring = p[15];
+  c.w_minus_b = T(s.w_minus_b);
+  c.pitch_munk_sign = s.pitch_munk_sign;
+  return c;
+}
+
+std::array<double, kNumFitParams> ToBlock(const std::array<double, kNumFitParams>& phys) {
+  std::array<double, kNumFitParams> b = phys;
+  b[1] = phys[1] - phys[0];
+  b[2] = phys[2] - phys[0];
+  return b;
+}
+
+std::array<double, kNumFitParams> FromBlock(const double* b) {
+  std::array<double, kNumFitParams> phys;
+  std::copy(b, b + kNumFitParams, phys.begin());
+  phys[1] = b[0] + b[1];
+  phys[2] = b[0] + b[2];
+  return phys;
+}
+
+// one RK4 step at the log step with the logged input held, exactly as Rk4Integrator::Step does it
+template <typename T>
+void Rk4Step(const DynamicsCoefficients<T>& c, const double* tau, double h, T* x) {
+  static const double kNoCurrent[3] = {0.0, 0.0, 0.0};
+  T k1[10], k2[10], k3[10], k4[10], tmp[10];
+  CalcVehicleDerivatives(c, x, tau, kNoCurrent, k1);
+  for (int i = 0; i < 10; ++i) tmp[i] = x[i] + (0.5 * h) * k1[i];
+  CalcVehicleDerivatives(c, tmp, tau, kNoCurrent, k2);
+  for (int i = 0; i < 10; ++i) tmp[i] = x[i] + (0.5 * h) * k2[i];
+  CalcVehicleDerivatives(c, tmp, tau, kNoCurrent, k3);
+  for (int i = 0; i < 10; ++i) tmp[i] = x[i] + h * k3[i];
+  CalcVehicleDerivatives(c, tmp, tau, kNoCurrent, k4);
+  for (int i = 0; i < 10; ++i) x[i] += (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+}
+
+// rho applied per residual: returns r~ with r~^2 = rho(r^2) (Huber: rho(s) = s for s <= c^2, else
+// 2 c sqrt(s) - c^2; Cauchy: rho(s) = c^2 log(1 + s / c^2)). A Ceres LossFunction would act on a
+// whole window's squared norm, but outliers are single samples.
+template <typename T>
+T Robustify(const T& r, FitOptions::Loss loss, double c) {
+  using std::log;
+  using std::sqrt;
+  const double a = std::abs(ScalarPart(r));
+  const bool neg = ScalarPart(r) < 0;
+  switch (loss) {
+    case FitOptions::Loss::kNone:
+      return r;
+    case FitOptions::Loss::kHuber: {
+      if (a <= c) return r;
+      const T abs_r = neg ? -r : r;
+      const T out = sqrt(2.0 * c * abs_r - c * c);
+      return neg ? -out : out;
+    }
+    case FitOptions::Loss::kCauchy: {
+      if (a < 1e-8 * c) return r;
+      const T out = c * sqrt(log(1.0 + r * r / (c * c)));
+      return neg ? -out : out;
+    }
+  }
+  return r;
+}
+
+// residuals of one shooting window: samples 0..steps of the window, 7 channels each; sample 0
+// compares the start state with the log (zero when anchored)
+class WindowResidual {
+ public:
+  WindowResidual(const State* x, const Input* tau, int steps, double h, const ResidualSettings* s)
+      : x_(x), tau_(tau), steps_(steps), h_(h), s_(s) {}
+
+  int num_residuals() const { return (steps_ + 1) * kNumFitChannels; }
+
+  template <typename T>
+  bool operator()(const T* p, const T* start, T* res) const {
+    const DynamicsCoefficients<T> c = Coefficients(p, *s_);
+    T x[10];
+    for (int i = 0; i < kFirstChannel; ++i) x[i] = T(x_[0][i]);
+    for (int i = 0; i < kStartSize; ++i) x[kFirstChannel + i] = start[i];
+    Emit(0, x, res);
+    for (int k = 0; k < steps_; ++k) {
+      Rk4Step(c, tau_[k].data(), h_, x);
+      Emit(k + 1, x, res);
+    }
+    return true;
+  }
+
+ private:
+  template <typename T>
+  void Emit(int k, const T* x, T* res) const {
+    for (int ch = 0; ch < kNumFitChannels; ++ch) {
+      T d = x[kFirstChannel + ch] - x_[k][kFirstChannel + ch];
+      if (kFirstChannel + ch == kPsi) d -= 2.0 * M_PI * std::round(ScalarPart(d) / (2.0 * M_PI));
+      res[k * kNumFitChannels + ch] = Robustify(T(d * s_->inv_sigma[ch]), s_->loss, s_->scale);
+    }
+  }
+
+  const State* x_;
+  const Input* tau_;
+  int steps_;
+  double h_;
+  const ResidualSettings* s_;
+};
+
+struct Window {
+  const IdentLog* log;
+  std::size_t start;
+  int steps;
+  std::array<double, kStartSize> state;  // Ceres block
+};
+
+std::vector<Window> MakeWindows(const std::vector<IdentLog>& logs, double window_s) {
+  std::vector<Window> out;
+  for (const IdentLog& log : logs) {
+    const int n = static_cast<int>(std::max(1L, std::lround(window_s / log.dt)));
+    for (std::size_t a = 0; a + static_cast<std::size_t>(n) < log.rows(); a += static_cast<std::size_t>(n)) {
+      Window w{&log, a, n, {}};
+      for (int i = 0; i < kStartSize; ++i) w.state[i] = log.x[a][kFirstChannel + i];
+      out.push_back(w);
+    }
+  }
+  return out;
+}
+
+// sums of squared raw (unweighted, unrobustified) residuals per channel over windows
+void AccumulateRaw(const std::vector<Window>& windows, const double* block, const ResidualSettings& weighted,
+                   std::array<double, kNumFitChannels>* sum_sq, long* count) {
+  ResidualSettings raw = weighted;
+  raw.inv_sigma.fill(1.0);
+  raw.loss = FitOptions::Loss::kNone;
+  std::vector<double> res;
+  for (const Window& w : windows) {
+    const WindowResidual f(&w.log->x[w.start], &w.log->tau[w.start], w.steps, w.log->dt, &raw);
+    res.resize(static_cast<std::size_t>(f.num_residuals()));
+    f(block, w.state.data(), res.data());
+    // sample 0 is the start state itself: count the predicted samples only
+    for (int k = 1; k <= w.steps; ++k) {
+      for (int ch = 0; ch < kNumFitChannels; ++ch) {
+        const double d = res[static_cast<std::size_t>(k * kNumFitChannels + ch)];
+        (*sum_sq)[ch] += d * d;
+      }
+    }
+    *count += w.steps;
+  }
+}
+
+}  // namespace
+
+FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& initial, const FitOptions& options) {
+  options.Validate();
+  initial.Validate();
+  if (logs.empty()) throw ConfigError("", "", "", "fit: no logs given");
+  for (const IdentLog& log : logs) {
+    if (std::abs(log.dt - logs[0].dt) > 1e-9 * logs[0].dt) {
+      throw ConfigError(log.name, "row 2, column t", FormatNumber(log.dt) + " s step",
+                        "every log must have the sample period of the first (" + FormatNumber(logs[0].dt) + " s)");
+    }
+  }
+  std::array<bool, kNumFitParams> fixed{};
+  for (const std::string& f : options.fixed) {
+    for (int i = 0; i < kNumFitParams; ++i) {
+      if (f == kFitParamNames[i]) fixed[i] = true;
+    }
+  }
+  ResidualSettings settings;
+  const double att = DegToRad(options.attitude_sigma_deg);
+  settings.inv_sigma = {1.0 / att, 1.0 / att, 1.0 / options.velocity_sigma, 1.0 / options.velocity_sigma,
+                        1.0 / options.velocity_sigma, 1.0 / options.rate_sigma, 1.0 / options.rate_sigma};
+  settings.loss = options.loss;
+  settings.scale = options.loss_scale;
+  settings.w_minus_b = initial.W - initial.B;
+  settings.pitch_munk_sign = CoefficientsOf(initial).pitch_munk_sign;
+
+  std::vector<Window> windows = MakeWindows(logs, options.window_s);
+  if (windows.empty()) {
+    throw ConfigError(logs[0].name, "row " + std::to_string(logs[0].rows()), FormatNumber(logs[0].duration()) + " s",
+                      "too short to fit: a log must hold at least one window of " + FormatNumber(options.window_s) + " s");
+  }
+
+  // equation-error pass, then the output-error problem
+  const std::array<double, kNumFitParams> init_phys = FitVector(initial);
+  const std::array<double, kNumFitParams> ee_phys =
+      options.equation_error_init
+          ? internal::EquationErrorEstimate(logs, init_phys, fixed, settings.w_minus_b, settings.pitch_munk_sign,
+                                            options.window_s)
+          : init_phys;
+  std::array<double, kNumFitParams> block = ToBlock(ee_phys);
+
+  ceres::Problem::Options popt;
+  ceres::Problem problem(popt);
+  problem.AddParameterBlock(block.data(), kNumFitParams);
+  for (Window& w : windows) {
+    auto* functor = new WindowResidual(&w.log->x[w.start], &w.log->tau[w.start], w.steps, w.log->dt, &settings);
+    auto* cost = new ceres::AutoDiffCostFunction<WindowResidual, ceres::DYNAMIC, kNumFitParams, kStartSize>(
+        functor, functor->num_residuals());
+    problem.AddResidualBlock(cost, nullptr, block.data(), w.state.data());
+    if (options.anchor == FitOptions::Anchor::kLog) problem.SetParameterBlockConstant(w.state.data());
+  }
+  // bounds: masses, inertias and drag positive; m22 - m11, m33 - m11 positive; restoring free
+  for (int i = 0; i < kNumFitParams - 1; ++i) {
+    problem.SetParameterLowerBound(block.data(), i, 1e-6);
+  }
+  std::vector<int> fixed_idx;
+  for (int i = 0; i < kNumFitParams; ++i) {
+    if (fixed[i]) fixed_idx.push_back(i);
+  }
+  const int n_free = kNumFitParams - static_cast<int>(fixed_idx.size());
+  if (n_free == 0) {
+    problem.SetParameterBlockConstant(block.data());
+  } else if (n_free < kNumFitParams) {
+    problem.SetManifold(block.data(), new ceres::SubsetManifold(kNumFitParams, fixed_idx));
+  }
+
+  ceres::Solver::Options sopt;
+  sopt.minimizer_type = ceres::TRUST_REGION;
+  sopt.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  sopt.max_num_iterations = options.max_iterations;
+  sopt.num_threads = options.threads;
+  sopt.function_tolerance = 1e-12;
+  sopt.gradient_tolerance = 1e-14;
+  sopt.parameter_tolerance = 1e-12;
+  sopt.logging_type = ceres::SILENT;
+  if (options.anchor == FitOptions::Anchor::kFree && n_free > 0) {
+    // eliminate the window start states (Schur complement): the reduced system is the model's parameters
+    sopt.linear_solver_type = ceres::DENSE_SCHUR;
+    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+    for (Window& w : windows) ordering->AddElementToGroup(w.state.data(), 0);
+    ordering->AddElementToGroup(block.data(), 1);
+    sopt.linear_solver_ordering = ordering;
+  } else {
+    sopt.linear_solver_type = ceres::DENSE_QR;
+  }
+  ceres::Solver::Summary summary;
+  ceres::Solve(sopt, &problem, &summary);
+
+  FitResult out;
+  out.windows = static_cast<int>(windows.size());
+  out.residuals = problem.NumResiduals();
+  out.free_parameters = n_free;
+  out.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  out.termination = ceres::TerminationTypeToString(summary.termination_type);
+  out.converged = summary.termination_type == ceres::CONVERGENCE;
+  out.initial_cost = summary.initial_cost;
+  out.final_cost = summary.final_cost;
+  out.solver_time_s = summary.total_time_in_seconds;
+  out.solver_brief = summary.BriefReport();
+
+  const std::array<double, kNumFitParams> est = FromBlock(block.data());
+  out.vehicle = FromFitVector(est, initial);
+
+  // covariance of the block (window states marginalised), scaled by the residual variance
+  const auto c0 = std::chrono::steady_clock::now();
+  const long free_count = n_free + (options.anchor == FitOptions::Anchor::kFree ? kStartSize * out.windows : 0);
+  const long redundancy = out.residuals - free_count;
+  out.sigma_scale = redundancy > 0 ? std::sqrt(2.0 * summary.final_cost / static_cast<double>(redundancy)) : NAN;
+  Eigen::Matrix<double, kNumFitParams, kNumFitParams, Eigen::RowMajor> cov_block;
+  cov_block.setConstant(NAN);
+  if (n_free > 0) {
+    ceres::Covariance::Options copt;
+    copt.num_threads = options.threads;
+    copt.algorithm_type = ceres::SPARSE_QR;
+    ceres::Covariance covariance(copt);
+    std::vector<std::pair<const double*, const double*>> pairs = {{block.data(), block.data()}};
+    if (covariance.Compute(pairs, &problem) && covariance.GetCovarianceBlock(block.data(), block.data(), cov_block.data())) {
+      out.covariance_ok = true;
+    } else {
+      out.covariance_message = "the Jacobian is rank deficient: some parameters are not excited by these logs";
+    }
+  } else {
+    out.covariance_message = "every parameter is fixed";
+  }
+  out.covariance_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+  // physical parameters: m22 = m11 + d22, m33 = m11 + d33
+  Eigen::Matrix<double, kNumFitParams, kNumFitParams> J = Eigen::Matrix<double, kNumFitParams, kNumFitParams>::Identity();
+  J(1, 0) = 1.0;
+  J(2, 0) = 1.0;
+  const Eigen::Matrix<double, kNumFitParams, kNumFitParams> cov =
+      J * cov_block * J.transpose() * (out.sigma_scale * out.sigma_scale);
+  out.correlation = Eigen::MatrixXd::Constant(kNumFitParams, kNumFitParams, NAN);
+  for (int i = 0; i < kNumFitParams; ++i) {
+    ParameterEstimate pe;
+    pe.name = kFitParamNames[i];
+    pe.initial = init_phys[i];
+    pe.equation_error = ee_phys[i];
+    pe.estimate = est[i];
+    pe.fixed = fixed[i];
+    if (pe.fixed) {
+      pe.std_error = 0.0;
+    } else {
+      pe.std_error = out.covariance_ok ? std::sqrt(std::max(0.0, cov(i, i))) : NAN;
+    }
+    pe.relative_std_error = pe.std_error / std::abs(pe.estimate);
+    pe.well_determined = !pe.fixed && std::isfinite(pe.relative_std_error) &&
+                         pe.relative_std_error <= options.well_determined_rel_std;
+    out.parameters.push_back(pe);
+    for (int j = 0; j < kNumFitParams; ++j) {
+      if (out.covariance_ok && !fixed[i] && !fixed[j]) {
+        out.correlation(i, j) = cov(i, j) / std::sqrt(cov(i, i) * cov(j, j));
+      }
+    }
+  }
+
+  std::array<double, kNumFitChannels> sum_sq{};
+  long count = 0;
+  AccumulateRaw(windows, block.data(), settings, &sum_sq, &count);
+  for (int ch = 0; ch < kNumFitChannels; ++ch) out.residual_rms[ch] = std::sqrt(sum_sq[ch] / static_cast<double>(count));
+  return out;
+}
+
+PredictionError PredictLog(const IdentLog& log, const VehicleParams& vehicle, double window_s) {
+  PredictionError out;
+  out.window_s = window_s;
+  out.duration_s = log.duration();
+  // open loop over the whole log
+  const Plant plant(VehicleModel(vehicle), Current(CurrentParams{}));
+  Rk4Integrator rk4;
+  State x = log.x[0];
+  std::array<double, kNumFitChannels> sum_sq{};
+  for (std::size_t k = 1; k < log.rows(); ++k) {
+    rk4.Step(plant, log.t[k - 1], log.dt, log.tau[k - 1], &x);
+    for (int ch = 0; ch < kNumFitChannels; ++ch) {
+      double d = x[kFirstChannel + ch] - log.x[k][kFirstChannel + ch];
+      if (kFirstChannel + ch == kPsi) d -= 2.0 * M_PI * std::round(d / (2.0 * M_PI));
+      sum_sq[ch] += d * d;
+    }
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, log.rows() - 1));
+  for (int ch = 0; ch < kNumFitChannels; ++ch) out.open_loop_rms[ch] = std::sqrt(sum_sq[ch] / n);
+  // re-anchored windows
+  ResidualSettings s;
+  s.w_minus_b = vehicle.W - vehicle.B;
+  s.pitch_munk_sign = CoefficientsOf(vehicle).pitch_munk_sign;
+  const std::vector<IdentLog> one = {log};
+  const std::vector<Window> windows = MakeWindows(one, window_s);
+  const std::array<double, kNumFitParams> block = ToBlock(FitVector(vehicle));
+  std::array<double, kNumFitChannels> wsq{};
+  long count = 0;
+  AccumulateRaw(windows, block.data(), s, &wsq, &count);
+  for (int ch = 0; ch < kNumFitChannels; ++ch) {
+    out.window_rms[ch] = count > 0 ? std::sqrt(wsq[ch] / static_cast<double>(count)) : NAN;
+  }
+  return out;
+}
+
+}  // namespace auv

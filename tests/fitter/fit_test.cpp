@@ -1,0 +1,145 @@
+// The identification: exact recovery, robustness to outliers, standard errors that shrink with
+// data, bounds and fixed parameters, and the verdicts.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "auv/fitter/fit.hpp"
+#include "fit_test_util.hpp"
+
+namespace auv {
+namespace {
+
+using testing::RealisticNoise;
+using testing::ShortManoeuvre;
+using testing::SyntheticLog;
+
+double RelativeError(const ParameterEstimate& p, double truth) { return std::abs(p.estimate - truth) / std::abs(truth); }
+
+TEST(FitTest, RecoversEveryParameterFromANoiseFreeLogWithin1Percent) {
+  const IdentLog log = SyntheticLog(ShortManoeuvre(30.0), SensorNoise{}, "clean");
+  FitOptions opt;
+  opt.equation_error_init = false;  // start from the 1.2x model itself
+  const FitResult r = FitVehicle({log}, VehicleParams{}.Scaled(1.2), opt);
+  const auto truth = FitVector(VehicleParams{});
+  ASSERT_TRUE(r.converged) << r.solver_brief;
+  for (int i = 0; i < kNumFitParams; ++i) {
+    EXPECT_LT(RelativeError(r.parameters[i], truth[i]), 1e-6) << r.parameters[i].name;
+    EXPECT_NEAR(r.parameters[i].initial, 1.2 * truth[i], 1e-9 * truth[i]);
+  }
+  EXPECT_NEAR(r.vehicle.restoring(), VehicleParams{}.restoring(), 1e-6);
+  for (int ch = 0; ch < kNumFitChannels; ++ch) EXPECT_LT(r.residual_rms[ch], 1e-9) << kFitChannelNames[ch];
+}
+
+TEST(FitTest, EquationErrorPassLandsNearTheTruthOnCleanData) {
+  const IdentLog log = SyntheticLog(ShortManoeuvre(30.0), SensorNoise{}, "clean");
+  FitOptions opt;
+  opt.max_iterations = 1;
+  const FitResult r = FitVehicle({log}, VehicleParams{}.Scaled(1.5), opt);
+  const auto truth = FitVector(VehicleParams{});
+  // the integral regression is exact up to the trapezoid rule: a few per cent at most
+  for (int i = 0; i < kNumFitParams; ++i) {
+    EXPECT_LT(std::abs(r.parameters[i].equation_error - truth[i]) / truth[i], 0.05) << r.parameters[i].name;
+  }
+}
+
+TEST(FitTest, RobustLossBeatsPlainLeastSquaresWithOutliers) {
+  // the same noise draws with and without 1 % outliers at 20 sigma (AddSensorNoise draws the
+  // outliers on top of the white noise), so the outlier-free fit is the reference
+  const IdentLog clean = SyntheticLog(ShortManoeuvre(30.0), RealisticNoise(3, 0.0), "noise");
+  const IdentLog dirty = SyntheticLog(ShortManoeuvre(30.0), RealisticNoise(3, 0.01), "outliers");
+  auto fit = [](const IdentLog& log, FitOptions::Loss loss) {
+    FitOptions opt;
+    opt.loss = loss;
+    return FitVehicle({log}, VehicleParams{}.Scaled(1.2), opt);
+  };
+  const FitResult ref = fit(clean, FitOptions::Loss::kNone);
+  // root-mean-square shift from the reference, in reference standard errors
+  auto shift = [&](const FitResult& r) {
+    double s2 = 0;
+    for (int i = 0; i < kNumFitParams; ++i) {
+      s2 += std::pow((r.parameters[i].estimate - ref.parameters[i].estimate) / ref.parameters[i].std_error, 2);
+    }
+    return std::sqrt(s2 / kNumFitParams);
+  };
+  const double plain = shift(fit(dirty, FitOptions::Loss::kNone));
+  const double huber = shift(fit(dirty, FitOptions::Loss::kHuber));
+  const double cauchy = shift(fit(dirty, FitOptions::Loss::kCauchy));
+  EXPECT_GT(plain, 0.5);  // the outliers do move plain least squares
+  EXPECT_LT(huber, 0.3 * plain) << "huber " << huber << " vs plain " << plain;
+  EXPECT_LT(cauchy, 0.3 * plain) << "cauchy " << cauchy << " vs plain " << plain;
+}
+
+TEST(FitTest, StandardErrorsShrinkAsTheLogGrows) {
+  const SensorNoise noise = RealisticNoise(5, 0.0);
+  const IdentLog short_log = SyntheticLog(ShortManoeuvre(15.0), noise, "short");
+  const IdentLog long_log = SyntheticLog(ShortManoeuvre(60.0), noise, "long");
+  FitOptions opt;
+  opt.loss = FitOptions::Loss::kNone;
+  const FitResult a = FitVehicle({short_log}, VehicleParams{}.Scaled(1.2), opt);
+  const FitResult b = FitVehicle({long_log}, VehicleParams{}.Scaled(1.2), opt);
+  ASSERT_TRUE(a.covariance_ok) << a.covariance_message;
+  ASSERT_TRUE(b.covariance_ok) << b.covariance_message;
+  for (int i = 0; i < kNumFitParams; ++i) {
+    // four times the data: about half the standard error
+    EXPECT_LT(b.parameters[i].std_error, 0.8 * a.parameters[i].std_error) << a.parameters[i].name;
+    EXPECT_GT(b.parameters[i].std_error, 0.0);
+  }
+  EXPECT_NEAR(b.sigma_scale, 1.0, 0.2);  // the weights are the true noise levels
+}
+
+TEST(FitTest, FixedParametersKeepTheirInitialValues) {
+  const IdentLog log = SyntheticLog(ShortManoeuvre(20.0), SensorNoise{}, "clean");
+  FitOptions opt;
+  opt.fixed = {"m55", "Mqq", "restoring"};
+  const VehicleParams initial = VehicleParams{}.Scaled(1.1);
+  const FitResult r = FitVehicle({log}, initial, opt);
+  const auto init = FitVector(initial);
+  for (int i : {3, 12, 15}) {
+    EXPECT_TRUE(r.parameters[i].fixed);
+    EXPECT_EQ(r.parameters[i].estimate, init[i]) << r.parameters[i].name;
+    EXPECT_EQ(r.parameters[i].std_error, 0.0);
+    EXPECT_FALSE(r.parameters[i].well_determined);
+  }
+  EXPECT_EQ(r.free_parameters, kNumFitParams - 3);
+  EXPECT_FALSE(r.parameters[0].fixed);
+}
+
+TEST(FitTest, FixingM22WithoutM11IsRejected) {
+  FitOptions opt;
+  opt.fixed = {"m22"};
+  EXPECT_THROW(opt.Validate(), ConfigError);
+  opt.fixed = {"m11", "m22"};
+  EXPECT_NO_THROW(opt.Validate());
+  opt.fixed = {"mass"};
+  EXPECT_THROW(opt.Validate(), ConfigError);
+}
+
+TEST(FitTest, EstimatesRespectTheBounds) {
+  const IdentLog log = SyntheticLog(ShortManoeuvre(15.0), RealisticNoise(9, 0.01), "noisy");
+  const FitResult r = FitVehicle({log}, VehicleParams{}.Scaled(1.2), FitOptions{});
+  for (int i = 0; i < kNumFitParams - 1; ++i) EXPECT_GT(r.parameters[i].estimate, 0.0) << r.parameters[i].name;
+  EXPECT_GT(r.vehicle.m22, r.vehicle.m11);
+  EXPECT_GT(r.vehicle.m33, r.vehicle.m11);
+  EXPECT_NO_THROW(r.vehicle.Validate());
+}
+
+TEST(FitTest, UnexcitedPitchIsFlaggedAsPoorlyExcited) {
+  ExcitationParams m = ShortManoeuvre(30.0);
+  m.pitch_moment = 0.0;  // pitch driven only by the chirp: the pitch damping is barely visible
+  m.chirp_amplitude = 2.0;
+  const IdentLog log = SyntheticLog(m, RealisticNoise(11, 0.0), "no_pitch");
+  const FitResult r = FitVehicle({log}, VehicleParams{}.Scaled(1.2), FitOptions{});
+  ASSERT_TRUE(r.covariance_ok) << r.covariance_message;
+  EXPECT_FALSE(r.parameters[12].well_determined) << "Mqq rel std " << r.parameters[12].relative_std_error;
+  EXPECT_TRUE(r.parameters[0].well_determined) << "m11 rel std " << r.parameters[0].relative_std_error;
+}
+
+TEST(FitTest, ALogShorterThanOneWindowIsRejected) {
+  const IdentLog log = SyntheticLog(ShortManoeuvre(0.5), SensorNoise{}, "tiny");
+  EXPECT_THROW(FitVehicle({log}, VehicleParams{}, FitOptions{}), ConfigError);
+}
+
+}  // namespace
+}  // namespace auv

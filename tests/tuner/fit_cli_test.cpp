@@ -1,0 +1,92 @@
+// `auvtune excite` and `auvtune fit` as a user runs them: exit codes, bad logs named, reports.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result Auvtune(const std::string& args) {
+  const std::string cmd = std::string(AUVTUNE_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string Tmp(const std::string& name) { return ::testing::TempDir() + "/fitcli_" + name; }
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(FitCliTest, ExciteThenFitWritesAVehicleAndAStampedReport) {
+  const std::string log = Tmp("clean.csv"), val = Tmp("val.csv"), veh = Tmp("fitted.json"), rep = Tmp("fit.json");
+  ASSERT_EQ(Auvtune("excite table1 --duration 12 --out " + log).code, 0);
+  ASSERT_EQ(Auvtune("excite table1 --duration 5 --out " + val).code, 0);
+  const Result r = Auvtune("fit " + log + " --out " + veh + " --report " + rep + " --validate " + val +
+                           " --initial-factor 1.2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(Slurp(rep));
+  EXPECT_EQ(j["report"], "fit");
+  EXPECT_TRUE(j.contains("config_hash"));
+  ASSERT_EQ(j["parameters"].size(), 16u);
+  EXPECT_EQ(j["parameters"][0]["name"], "m11");
+  EXPECT_TRUE(j["parameters"][0].contains("verdict"));
+  for (const char* ch : {"theta", "psi", "u", "v", "w", "q", "r"}) {
+    EXPECT_TRUE(j["residual_rms"].contains(ch)) << ch;
+    EXPECT_TRUE(j["validation"]["prediction_error_rms"].contains(ch)) << ch;
+  }
+  EXPECT_TRUE(j["solver"].contains("iterations"));
+  // the fitted vehicle is a vehicle file the rest of the tool reads
+  const Result run = Auvtune("fields");
+  EXPECT_EQ(run.code, 0);
+  const auto v = nlohmann::json::parse(Slurp(veh));
+  EXPECT_NEAR(v["m11"].get<double>(), 215.0, 2.0);
+}
+
+TEST(FitCliTest, LogWithoutAColumnExitsTwoNamingIt) {
+  const std::string bad = Tmp("nocol.csv");
+  std::ofstream(bad) << "t,x,y,z,theta,psi,u,v,w,q,r,tau1,tau2\n0,0,0,0,0,0,1,0,0,0,0,1,0\n";
+  const Result r = Auvtune("fit " + bad + " --out " + Tmp("v.json"));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("column tau3"), std::string::npos) << r.out;
+}
+
+TEST(FitCliTest, NaNRowExitsTwoNamingRowAndColumn) {
+  const std::string bad = Tmp("nan.csv");
+  std::ofstream out(bad);
+  out << "t,x,y,z,theta,psi,u,v,w,q,r,tau1,tau2,tau3\n";
+  for (int i = 0; i < 5; ++i) out << 0.01 * i << ",0,0,0,0,0," << (i == 2 ? "nan" : "1") << ",0,0,0,0,1,0,0\n";
+  out.close();
+  const Result r = Auvtune("fit " + bad + " --out " + Tmp("v.json"));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("row 3, column u"), std::string::npos) << r.out;
+}
+
+TEST(FitCliTest, UnknownFitConfigFieldExitsTwo) {
+  const std::string cfg = Tmp("cfg.json");
+  std::ofstream(cfg) << R"({"window": 1.0})";
+  const Result r = Auvtune("fit x.csv --out " + Tmp("v.json") + " --config " + cfg);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("unknown field"), std::string::npos) << r.out;
+}
+
+}  // namespace
