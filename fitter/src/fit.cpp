@@ -314,7 +314,7 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
   out.sigma_scale = redundancy > 0 ? std::sqrt(2.0 * summary.final_cost / static_cast<double>(redundancy)) : NAN;
   Eigen::Matrix<double, kNumFitParams, kNumFitParams, Eigen::RowMajor> cov_block;
   cov_block.setConstant(NAN);
-  if (n_free > 0) {
+  if (n_free > 0 && options.covariance) {
     ceres::Covariance::Options copt;
     copt.num_threads = options.threads;
     copt.algorithm_type = ceres::SPARSE_QR;
@@ -326,7 +326,7 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
       out.covariance_message = "the Jacobian is rank deficient: some parameters are not excited by these logs";
     }
   } else {
-    out.covariance_message = "every parameter is fixed";
+    out.covariance_message = n_free > 0 ? "not requested (covariance: false)" : "every parameter is fixed";
   }
   out.covariance_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
   // physical parameters: m22 = m11 + d22, m33 = m11 + d33

@@ -50,6 +50,7 @@ struct FitOptions {
   int max_iterations{100};            // -, Levenberg-Marquardt iteration limit
   int threads{1};                     // -, threads for residual and Jacobian evaluation
   bool equation_error_init{true};     // initialise by the integral equation-error regression
+  bool covariance{true};              // compute standard errors and correlations (ceres::Covariance)
   double well_determined_rel_std{0.02};  // -, relative standard error at or below which a parameter is "well determined"
   double strong_correlation{0.95};    // -, |correlation| from which a pair is listed as strongly correlated
   std::vector<std::string> fixed;     // parameters held at the initial vehicle's values (kFitParamNames)
@@ -69,6 +70,7 @@ struct FitOptions {
     v.Field("max_iterations", &max_iterations, Closed(1, 10000), "-", "Levenberg-Marquardt iteration limit");
     v.Field("threads", &threads, Closed(1, 64), "-", "threads for residual and Jacobian evaluation");
     v.Flag("equation_error_init", &equation_error_init, "initialise by the integral equation-error regression");
+    v.Flag("covariance", &covariance, "compute standard errors and correlations (ceres::Covariance)");
     v.Field("well_determined_rel_std", &well_determined_rel_std, Positive(), "-",
             "relative standard error at or below which a parameter is well determined");
     v.Field("strong_correlation", &strong_correlation, Open(0.0, 1.0), "-",
