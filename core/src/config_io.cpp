@@ -432,6 +432,25 @@ TrajectoryParams ReadTrajectory(const json& obj, const std::string& file, const 
   return t;
 }
 
+// {"factor": f} or {"vehicle": inline vehicle or the path of a vehicle file, e.g. a fitted one}
+NominalModel ReadNominalModel(const json& v, const Source& src, const std::string& path) {
+  NominalModel nm;
+  Reader nr(v, src.display, path, false);
+  if (const json* f = nr.Take("factor")) {
+    if (!f->is_number() || !std::isfinite(f->get<double>()) || !(f->get<double>() > 0)) {
+      throw nr.Error("factor", Shown(*f), "must be finite and > 0");
+    }
+    nm.factor = f->get<double>();
+  }
+  if (const json* vv = nr.Take("vehicle")) {
+    if (v.contains("factor")) throw nr.Error("vehicle", Shown(*vv), "give either factor or vehicle, not both");
+    nm.explicit_vehicle = true;
+    nm.vehicle = ReadVehicleRef(*vv, src, path + "/vehicle");
+  }
+  nr.Finish();
+  return nm;
+}
+
 Scenario ParseScenarioSource(const Source& src) {
   const json j = Parse(src);
   Scenario sc;
@@ -441,21 +460,7 @@ Scenario ParseScenarioSource(const Source& src) {
   if (sc.name.empty()) throw r.Error("name", "\"\"", "must be a non-empty string");
   sc.description = r.String("description", "");
   if (const json* v = r.Take("vehicle")) sc.vehicle = ReadVehicleRef(*v, src, "/vehicle");
-  if (const json* v = r.Take("nominal_model")) {
-    Reader nr(*v, src.display, "/nominal_model", false);
-    if (const json* f = nr.Take("factor")) {
-      if (!f->is_number() || !std::isfinite(f->get<double>()) || !(f->get<double>() > 0)) {
-        throw nr.Error("factor", Shown(*f), "must be finite and > 0");
-      }
-      sc.nominal.factor = f->get<double>();
-    }
-    if (const json* vv = nr.Take("vehicle")) {
-      if (v->contains("factor")) throw nr.Error("vehicle", Shown(*vv), "give either factor or vehicle, not both");
-      sc.nominal.explicit_vehicle = true;
-      sc.nominal.vehicle = ReadVehicleRef(*vv, src, "/nominal_model/vehicle");
-    }
-    nr.Finish();
-  }
+  if (const json* v = r.Take("nominal_model")) sc.nominal = ReadNominalModel(*v, src, "/nominal_model");
   if (const json* v = r.Take("current")) ReadStruct(*v, src.display, "/current", false, &sc.current);
   if (const json* v = r.Take("trajectory")) sc.trajectory = ReadTrajectory(*v, src.display, "/trajectory");
   if (const json* v = r.Take("initial_state")) {
@@ -562,13 +567,27 @@ Suite ParseSuiteSource(const Source& src) {
     if (std::find(known.begin(), known.end(), c.name) == known.end()) {
       throw cr.Error("name", "\"" + c.name + "\"", "must be a known controller");
     }
+    c.label = cr.String("label", c.name);
+    const bool label_ok = !c.label.empty() && std::all_of(c.label.begin(), c.label.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+    });
+    if (!label_ok) {
+      throw cr.Error("label", "\"" + c.label + "\"", "must match [A-Za-z0-9_-]+ (it names the figure files)");
+    }
     const std::string gains = cr.String("gains", "");
     if (!gains.empty()) {
       ReadReference(src, at + "/gains", gains);  // exists, or fails here naming the suite
       c.gains_path = ResolvedPath(src, gains);
     }
+    if (const json* nm = cr.Take("nominal_model")) {
+      c.has_nominal = true;
+      c.nominal = ReadNominalModel(*nm, src, at + "/nominal_model");
+    }
     for (const SuiteController& prev : suite.controllers) {
-      if (prev.name == c.name) throw cr.Error("name", "\"" + c.name + "\"", "controller listed twice in the suite");
+      if (prev.label == c.label) {
+        throw cr.Error(c.label == c.name ? "name" : "label", "\"" + c.label + "\"",
+                       "controller listed twice in the suite (give each entry its own label)");
+      }
     }
     cr.Finish();
     suite.controllers.push_back(c);
@@ -592,7 +611,7 @@ Suite ParseSuiteSource(const Source& src) {
     s.scenario = ParseScenarioSource(scen);
     auto check_controller = [&](const Reader& rr, const char* field, const std::string& n) {
       for (const SuiteController& c : suite.controllers) {
-        if (c.name == n) return;
+        if (c.label == n) return;
       }
       throw rr.Error(field, "\"" + n + "\"", "must name a controller of this suite");
     };

@@ -90,3 +90,45 @@ TEST(FitCliTest, UnknownFitConfigFieldExitsTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+void WriteFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+TEST(FitCliTest, CompareShowsTheDcarcOnTwoNominalModelsSideBySide) {
+  // the DCARC believing the exact plant (a perfect fit) beside the DCARC believing 1.2 x the plant
+  const std::string dir = ::testing::TempDir();
+  WriteFile(dir + "/fitcli_short.json", R"({"name": "short", "sim": {"duration": 20},
+    "metrics": {"e_l_window": [10, 20], "e_b_window": [0, 10]}})");
+  const std::string suite = dir + "/fitcli_suite.json";
+  const std::string vehicle = std::string(AUV_SOURCE_DIR) + "/configs/vehicles/paper.json";
+  WriteFile(suite, R"({"name": "ident", "controllers": [
+      {"name": "dcarc"},
+      {"name": "dcarc", "label": "dcarc_fitted", "nominal_model": {"vehicle": ")" + vehicle + R"("}}],
+    "scenarios": [{"table": "t", "scenario": "fitcli_short.json"}]})");
+  const std::string out = dir + "/fitcli_compare";
+  const Result r = Auvtune("compare " + suite + " --out " + out + " -q");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string md = Slurp(out + "/t.md");
+  EXPECT_NE(md.find("| DCARC |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| DCARC (fitted) |"), std::string::npos) << md;
+  const auto j = nlohmann::json::parse(Slurp(out + "/t.json"));
+  ASSERT_EQ(j["runs"].size(), 2u);
+  EXPECT_EQ(j["runs"][1]["controller"], "dcarc_fitted");
+  EXPECT_NE(j["runs"][0]["metrics"]["E_2"], j["runs"][1]["metrics"]["E_2"]);
+}
+
+TEST(FitCliTest, SuiteEntriesNeedDistinctLabels) {
+  const std::string dir = ::testing::TempDir();
+  WriteFile(dir + "/fitcli_short2.json", R"({"name": "short", "sim": {"duration": 20},
+    "metrics": {"e_l_window": [10, 20], "e_b_window": [0, 10]}})");
+  const std::string suite = dir + "/fitcli_dup.json";
+  WriteFile(suite, R"({"name": "ident", "controllers": [{"name": "dcarc"},
+      {"name": "dcarc", "nominal_model": {"factor": 1.0}}],
+    "scenarios": [{"table": "t", "scenario": "fitcli_short2.json"}]})");
+  const Result r = Auvtune("compare " + suite + " --out " + dir + "/fitcli_never -q");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("/controllers/1/name"), std::string::npos) << r.out;
+}
+
+}  // namespace

@@ -38,10 +38,15 @@ const char* kMetrics[] = {"e_l", "e_b", "E_2", "L2_tau1", "L2_tau23"};
 const int kPrecision[] = {4, 4, 4, 2, 2};
 
 std::string DisplayName(const std::string& c) {
-  if (c == "gappc") return "GAPPC";
-  if (c == "ppc") return "PPC";
-  if (c == "dcarc") return "DCARC";
-  if (c == "los_pid") return "LOS-PID";
+  static const char* const kNames[][2] = {{"gappc", "GAPPC"}, {"ppc", "PPC"}, {"dcarc", "DCARC"}, {"los_pid", "LOS-PID"}};
+  for (const auto& n : kNames) {
+    if (c == n[0]) return n[1];
+  }
+  // a suite label "<controller>_<variant>" reads "CONTROLLER (variant)"
+  for (const auto& n : kNames) {
+    const std::string prefix = std::string(n[0]) + "_";
+    if (c.rfind(prefix, 0) == 0 && c.size() > prefix.size()) return std::string(n[1]) + " (" + c.substr(prefix.size()) + ")";
+  }
   return c;
 }
 
@@ -125,13 +130,16 @@ CompareResult RunSuite(const Suite& suite, const CompareOptions& options) {
   for (std::size_t s = 0; s < suite.scenarios.size(); ++s) {
     const Scenario& sc = suite.scenarios[s].scenario;
     for (const SuiteController& c : suite.controllers) {
-      ControllerInstance ci = MakeController(c.name, c.gains_path, sc);
+      // an entry may carry its own nominal model (the controller's belief; the plant is unchanged)
+      Scenario believed = sc;
+      if (c.has_nominal) believed.nominal = c.nominal;
+      ControllerInstance ci = MakeController(c.name, c.gains_path, believed);
       Task t;
       t.table = s;
       t.controller = std::move(ci.controller);
       t.record.scenario = sc.name;
-      t.record.scenario_json = ScenarioToJson(sc);
-      t.record.controller = ci.name;
+      t.record.scenario_json = ScenarioToJson(believed);
+      t.record.controller = c.label.empty() ? ci.name : c.label;
       t.record.gains_json = ci.gains_json;
       t.record.gains_source = ci.gains_source;
       tasks.push_back(std::move(t));

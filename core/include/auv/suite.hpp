@@ -31,7 +31,10 @@ struct RankClaim {
 
 struct SuiteController {
   std::string name;        // controller name (MakeController)
+  std::string label;       // row name in the tables and key of paper values and claims (default: name)
   std::string gains_path;  // resolved gains file ("" = built-in defaults)
+  bool has_nominal{false};  // true: `nominal` replaces the scenario's nominal model for this entry
+  NominalModel nominal;     // e.g. {"vehicle": "fitted.json"}: the DCARC on an identified model
 };
 
 struct SuiteScenario {
