@@ -5,9 +5,12 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "auv/angles.hpp"
@@ -203,6 +206,71 @@ void AccumulateRaw(const std::vector<Window>& windows, const double* block, cons
   }
 }
 
+// covariance (J^T J)^+ of the model block from every window's Jacobian, the window start states
+// eliminated by the Schur complement when they are free; parameters with a component along a null
+// direction get an infinite variance and are listed in `unidentifiable`
+Eigen::Matrix<double, kNumFitParams, kNumFitParams, Eigen::RowMajor> PseudoInverseCovariance(
+    const std::vector<Window>& windows,
+    const std::vector<const ceres::CostFunction*>& costs,
+    const double* block,
+    const std::array<bool, kNumFitParams>& fixed,
+    FitOptions::Anchor anchor,
+    std::vector<int>* unidentifiable) {
+  using Mat16 = Eigen::Matrix<double, kNumFitParams, kNumFitParams>;
+  Mat16 info = Mat16::Zero();
+  std::vector<double> res, jp, je;
+  for (std::size_t k = 0; k < windows.size(); ++k) {
+    const int m = costs[k]->num_residuals();
+    res.resize(static_cast<std::size_t>(m));
+    jp.resize(static_cast<std::size_t>(m) * kNumFitParams);
+    je.resize(static_cast<std::size_t>(m) * kStartSize);
+    const double* params[2] = {block, windows[k].state.data()};
+    double* jac[2] = {jp.data(), je.data()};
+    costs[k]->Evaluate(params, res.data(), jac);
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kNumFitParams, Eigen::RowMajor>> Jp(jp.data(), m, kNumFitParams);
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kStartSize, Eigen::RowMajor>> Je(je.data(), m, kStartSize);
+    info += Jp.transpose() * Jp;
+    if (anchor == FitOptions::Anchor::kFree) {
+      const Eigen::Matrix<double, kNumFitParams, kStartSize> Hpe = Jp.transpose() * Je;
+      const Eigen::Matrix<double, kStartSize, kStartSize> Hee = Je.transpose() * Je;
+      info -= Hpe * Hee.ldlt().solve(Hpe.transpose());
+    }
+  }
+  std::vector<int> free_idx;
+  for (int i = 0; i < kNumFitParams; ++i) {
+    if (!fixed[i]) free_idx.push_back(i);
+  }
+  const auto n = static_cast<Eigen::Index>(free_idx.size());
+  Eigen::MatrixXd f(n, n);
+  for (Eigen::Index a = 0; a < n; ++a) {
+    for (Eigen::Index b = 0; b < n; ++b) f(a, b) = info(free_idx[a], free_idx[b]);
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(f);
+  const double tol = 1e-12 * eig.eigenvalues().cwiseAbs().maxCoeff();
+  Eigen::MatrixXd cf = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd null_weight = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index e = 0; e < n; ++e) {
+    const Eigen::VectorXd v = eig.eigenvectors().col(e);
+    if (eig.eigenvalues()[e] > tol) {
+      cf += v * v.transpose() / eig.eigenvalues()[e];
+    } else {
+      null_weight += v.cwiseAbs2();
+    }
+  }
+  Eigen::Matrix<double, kNumFitParams, kNumFitParams, Eigen::RowMajor> cov;
+  cov.setZero();
+  for (Eigen::Index a = 0; a < n; ++a) {
+    for (Eigen::Index b = 0; b < n; ++b) cov(free_idx[a], free_idx[b]) = cf(a, b);
+  }
+  for (Eigen::Index a = 0; a < n; ++a) {
+    if (null_weight[a] > 1e-6) {
+      cov(free_idx[a], free_idx[a]) = std::numeric_limits<double>::infinity();
+      unidentifiable->push_back(free_idx[a]);
+    }
+  }
+  return cov;
+}
+
 }  // namespace
 
 FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& initial, const FitOptions& options) {
@@ -248,11 +316,13 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
   ceres::Problem::Options popt;
   ceres::Problem problem(popt);
   problem.AddParameterBlock(block.data(), kNumFitParams);
+  std::vector<const ceres::CostFunction*> costs;
   for (Window& w : windows) {
     auto* functor = new WindowResidual(&w.log->x[w.start], &w.log->tau[w.start], w.steps, w.log->dt, &settings);
     auto* cost = new ceres::AutoDiffCostFunction<WindowResidual, ceres::DYNAMIC, kNumFitParams, kStartSize>(
         functor, functor->num_residuals());
     problem.AddResidualBlock(cost, nullptr, block.data(), w.state.data());
+    costs.push_back(cost);
     if (options.anchor == FitOptions::Anchor::kLog) problem.SetParameterBlockConstant(w.state.data());
   }
   // bounds: masses, inertias and drag positive; m22 - m11, m33 - m11 positive; restoring free
@@ -323,7 +393,16 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
     if (covariance.Compute(pairs, &problem) && covariance.GetCovarianceBlock(block.data(), block.data(), cov_block.data())) {
       out.covariance_ok = true;
     } else {
-      out.covariance_message = "the Jacobian is rank deficient: some parameters are not excited by these logs";
+      // rank deficient: the pseudo-inverse of the reduced information matrix still gives the
+      // identifiable parameters their standard errors; the others get infinity
+      std::vector<int> unidentifiable;
+      cov_block = PseudoInverseCovariance(windows, costs, block.data(), fixed, options.anchor, &unidentifiable);
+      out.covariance_ok = true;
+      std::string names;
+      for (int i : unidentifiable) names += (names.empty() ? "" : ", ") + std::string(kFitParamNames[i]);
+      out.covariance_message = "the Jacobian is rank deficient (ceres::Covariance refused); standard errors from the "
+                               "pseudo-inverse of the reduced information matrix; not identifiable from these logs: " +
+                               names;
     }
   } else {
     out.covariance_message = n_free > 0 ? "not requested (covariance: false)" : "every parameter is fixed";
@@ -333,8 +412,24 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
   Eigen::Matrix<double, kNumFitParams, kNumFitParams> J = Eigen::Matrix<double, kNumFitParams, kNumFitParams>::Identity();
   J(1, 0) = 1.0;
   J(2, 0) = 1.0;
-  const Eigen::Matrix<double, kNumFitParams, kNumFitParams> cov =
+  // unidentifiable directions (infinite variance) are carried separately: inf * 0 would be NaN
+  std::array<bool, kNumFitParams> infinite{};
+  for (int i = 0; i < kNumFitParams; ++i) {
+    if (std::isinf(cov_block(i, i))) {
+      infinite[i] = true;
+      cov_block.row(i).setZero();
+      cov_block.col(i).setZero();
+    }
+  }
+  Eigen::Matrix<double, kNumFitParams, kNumFitParams> cov =
       J * cov_block * J.transpose() * (out.sigma_scale * out.sigma_scale);
+  for (int i = 0; i < kNumFitParams; ++i) {
+    if (infinite[i] || ((i == 1 || i == 2) && infinite[0])) {
+      cov.row(i).setConstant(NAN);
+      cov.col(i).setConstant(NAN);
+      cov(i, i) = std::numeric_limits<double>::infinity();
+    }
+  }
   out.correlation = Eigen::MatrixXd::Constant(kNumFitParams, kNumFitParams, NAN);
   for (int i = 0; i < kNumFitParams; ++i) {
     ParameterEstimate pe;
@@ -346,14 +441,14 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
     if (pe.fixed) {
       pe.std_error = 0.0;
     } else {
-      pe.std_error = out.covariance_ok ? std::sqrt(std::max(0.0, cov(i, i))) : NAN;
+      pe.std_error = out.covariance_ok ? std::sqrt(std::max(0.0, cov(i, i))) : NAN;  // inf: not identifiable
     }
     pe.relative_std_error = pe.std_error / std::abs(pe.estimate);
     pe.well_determined = !pe.fixed && std::isfinite(pe.relative_std_error) &&
                          pe.relative_std_error <= options.well_determined_rel_std;
     out.parameters.push_back(pe);
     for (int j = 0; j < kNumFitParams; ++j) {
-      if (out.covariance_ok && !fixed[i] && !fixed[j]) {
+      if (out.covariance_ok && !fixed[i] && !fixed[j] && std::isfinite(cov(i, i)) && std::isfinite(cov(j, j))) {
         out.correlation(i, j) = cov(i, j) / std::sqrt(cov(i, i) * cov(j, j));
       }
     }

@@ -136,6 +136,38 @@ TEST(FitTest, UnexcitedPitchIsFlaggedAsPoorlyExcited) {
   EXPECT_TRUE(r.parameters[0].well_determined) << "m11 rel std " << r.parameters[0].relative_std_error;
 }
 
+TEST(FitTest, WithoutYawExcitationOnlyTheYawAndSwayTermsAreFlagged) {
+  // no yaw moment at all: r and v stay zero, so sway and yaw damping cannot be seen; the Jacobian
+  // is rank deficient and the pseudo-inverse still rates the other parameters
+  ExcitationParams m = ShortManoeuvre(30.0);
+  m.yaw_moment = 0.0;
+  m.chirp_amplitude = 0.0;
+  const IdentLog log = SyntheticLog(m, RealisticNoise(4, 0.0), "no_yaw");
+  const FitResult r = FitVehicle({log}, VehicleParams{}.Scaled(1.2), FitOptions{});
+  ASSERT_TRUE(r.covariance_ok);
+  for (int i : {7, 8, 13, 14}) {  // Yv, Yvv, Nr, Nrr
+    EXPECT_FALSE(r.parameters[i].well_determined) << r.parameters[i].name;
+  }
+  for (int i : {0, 3, 5, 6, 15}) {  // m11, m55, Xu, Xuu, restoring
+    EXPECT_TRUE(r.parameters[i].well_determined) << r.parameters[i].name << " rel std "
+                                                 << r.parameters[i].relative_std_error;
+  }
+}
+
+TEST(FitTest, ReAnchoredWindowsAndSeveralLogsAlsoRecoverTheModel) {
+  const IdentLog a = SyntheticLog(ShortManoeuvre(12.0), SensorNoise{}, "a");
+  ExcitationParams m = ShortManoeuvre(12.0);
+  m.yaw_switch_deg = 15.0;
+  m.tau1_max = 400.0;
+  const IdentLog b = SyntheticLog(m, SensorNoise{}, "b");
+  FitOptions opt;
+  opt.anchor = FitOptions::Anchor::kLog;
+  const FitResult r = FitVehicle({a, b}, VehicleParams{}.Scaled(1.2), opt);
+  const auto truth = FitVector(VehicleParams{});
+  EXPECT_EQ(r.windows, 24);
+  for (int i = 0; i < kNumFitParams; ++i) EXPECT_LT(RelativeError(r.parameters[i], truth[i]), 1e-6) << r.parameters[i].name;
+}
+
 TEST(FitTest, ALogShorterThanOneWindowIsRejected) {
   const IdentLog log = SyntheticLog(ShortManoeuvre(0.5), SensorNoise{}, "tiny");
   EXPECT_THROW(FitVehicle({log}, VehicleParams{}, FitOptions{}), ConfigError);

@@ -55,11 +55,14 @@ TEST(FitCliTest, ExciteThenFitWritesAVehicleAndAStampedReport) {
     EXPECT_TRUE(j["validation"]["prediction_error_rms"].contains(ch)) << ch;
   }
   EXPECT_TRUE(j["solver"].contains("iterations"));
-  // the fitted vehicle is a vehicle file the rest of the tool reads
-  const Result run = Auvtune("fields");
-  EXPECT_EQ(run.code, 0);
   const auto v = nlohmann::json::parse(Slurp(veh));
   EXPECT_NEAR(v["m11"].get<double>(), 215.0, 2.0);
+  // the fitted vehicle is a vehicle file the rest of the tool reads: the DCARC's nominal model
+  const std::string sc = Tmp("nominal_fitted.json");
+  std::ofstream(sc) << R"({"name": "s", "sim": {"duration": 20}, "metrics": {"e_l_window": [10, 20], "e_b_window": [0, 10]},
+    "nominal_model": {"vehicle": ")" << veh << R"("}})";
+  const Result run = Auvtune("run " + sc + " -c dcarc -q");
+  EXPECT_EQ(run.code, 0) << run.out;
 }
 
 TEST(FitCliTest, LogWithoutAColumnExitsTwoNamingIt) {

@@ -80,8 +80,13 @@ int Run(const FitArgs& a) {
     for (int ch = 0; ch < kNumFitChannels; ++ch) std::printf(" %s %.3g", kFitChannelNames[ch], val.open_loop_rms[ch]);
     std::printf("\n");
   }
-  if (!res.covariance_ok) std::printf("covariance: %s\n", res.covariance_message.c_str());
-  return res.converged ? 0 : kExitFailure;
+  if (!res.covariance_message.empty()) std::printf("covariance: %s\n", res.covariance_message.c_str());
+  if (!res.converged) {
+    // the outputs are written: a fit stopped by the iteration limit is an outcome to look at
+    std::printf("fit did not converge (%s): exit code 1\n", res.termination.c_str());
+    return kExitFailure;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -89,7 +94,9 @@ int Run(const FitArgs& a) {
 Command AddFitCommand(CLI::App& app) {
   auto a = std::make_shared<FitArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "fit", "Identify the vehicle model's parameters from CSV logs (Ceres multiple shooting) and write a vehicle file");
+      "fit",
+      "Identify the vehicle model's parameters from CSV logs (Ceres multiple shooting) and write a vehicle file; "
+      "exit 1 (outputs still written) when the solver stops without converging");
   cmd->add_option("logs", a->logs, "CSV logs (standard format: t, states, tau1..3)")->required();
   cmd->add_option("--out,-o", a->out, "Write the fitted vehicle JSON here")->required();
   cmd->add_option("--report", a->report, "Write the fit report JSON here");
