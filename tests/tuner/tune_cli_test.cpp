@@ -144,12 +144,12 @@ TEST(CompareCliTest, SuiteCanListOneControllerTwiceUnderDifferentLabels) {
   EXPECT_EQ(t["runs"][0]["label"], "gappc");
   EXPECT_EQ(t["runs"][1]["label"], "gappc_defaults");
   EXPECT_EQ(t["runs"][1]["controller"], "gappc");
-  EXPECT_NE(Slurp(out + "/short.md").find("| gappc_defaults |"), std::string::npos);
+  EXPECT_NE(Slurp(out + "/short.md").find("| GAPPC (defaults) |"), std::string::npos);
 
   suite["controllers"][1].erase("label");  // now both are "gappc"
   const Result dup = RunAuvtune("compare " + Write("labels_dup.json", suite.dump()) + " -q --out " + out);
   EXPECT_EQ(dup.code, 2) << dup.out;
-  EXPECT_NE(dup.out.find("/controllers/1/label"), std::string::npos) << dup.out;
+  EXPECT_NE(dup.out.find("/controllers/1/name"), std::string::npos) << dup.out;
 }
 
 }  // namespace

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
       AddTuneCommand(app),
       AddPlotCommand(app),
       AddFieldsCommand(app),
+      AddExciteCommand(app),
+      AddFitCommand(app),
   };
 
   try {
