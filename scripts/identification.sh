@@ -31,12 +31,9 @@ fit clean "$work/clean.csv"
 fit realistic_120s "$work/realistic_120s.csv"
 fit realistic "$work/realistic_600s.csv"   # the 600 s log; its wall time is the performance figure
 
-# 3. TUNE STEP (to be added by the lead once `auvtune tune` lands): tune the DCARC gains on a
-#    scenario whose nominal_model is {"vehicle": "results/identification/fitted_realistic.json"},
-#    write the gains to results/identification/dcarc.fitted.json, and add a suite entry
-#    {"name": "dcarc", "label": "dcarc_fitted_tuned", "gains": "...", "nominal_model": {...}}
-#    to configs/suites/identification.json.
-# >>> tune step here <<<
+# 3. tune the DCARC's gains on the fitted model (the controller believes the fitted vehicle, the
+#    plant is the paper vehicle); writes results/identification/dcarc_fitted_tuned.{gains.json,report.json,md}
+"$exe" tune configs/tune/dcarc.fitted.json --out "$out" -q
 
 # 4. compare on the true plant: DCARC(nominal 1.2x) beside DCARC(fitted) and DCARC(exact)
 "$exe" compare configs/suites/identification.json --out "$out" -q

@@ -175,6 +175,24 @@ TEST(TuneJobTest, RejectsUnknownFieldsWrongTypesAndNonFiniteNumbers) {
   }
 }
 
+TEST(TuneJobTest, GeneratorArraysGiveUniqueNamesAndCanSetAnExplicitNominalVehicle) {
+  json j = GoodJob();
+  j["training"] = {{"generated", {{{"base", "short_a.json"}, {"count", 1}},
+                                  {{"base", "short_b.json"}, {"count", 2}, {"nominal_vehicle", "../../../configs/vehicles/paper.json"}}}}};
+  const TuneJob job = Parse(j);
+  ASSERT_EQ(job.training.size(), 3u);
+  EXPECT_EQ(job.training[0].scenario.name, "short_a.0g0");
+  EXPECT_EQ(job.training[2].scenario.name, "short_b.1g1");
+  EXPECT_FALSE(job.training[0].scenario.nominal.explicit_vehicle);
+  EXPECT_TRUE(job.training[1].scenario.nominal.explicit_vehicle);
+  EXPECT_EQ(job.training[1].scenario.nominal.vehicle.m11, job.training[1].scenario.vehicle.m11);  // the exact plant
+  j["training"]["generated"][1]["nominal_factor"] = {1.0, 1.3};
+  ExpectRejected(j, "/training/generated/1/nominal_factor", "not both");
+  j["training"]["generated"][1].erase("nominal_factor");
+  j["training"]["generated"][1]["nominal_vehicle"] = "no_such_vehicle.json";
+  ExpectRejected(j, "/training/generated/1/nominal_vehicle", "cannot be loaded");
+}
+
 // scoring: per-scenario weighted normalised sums, and the three aggregates
 TEST(TuneObjectiveTest, ScoresAggregateByMeanWorstAndCvar) {
   json j = GoodJob();

@@ -149,7 +149,9 @@ std::string Fixed(double x, int prec) {
 }
 
 // a seeded set of variations of a base scenario (current, model error, initial offset)
-std::vector<JobScenario> Generate(const json& g, const Obj& parent, const std::string& key, const std::string& base_dir) {
+// draws are named <base>.g<k>, or <base>.<set>g<k> for generator `set` of an array (set >= 0)
+std::vector<JobScenario> Generate(const json& g, const Obj& parent, const std::string& key, const std::string& base_dir,
+                                  int set) {
   Obj o(g, parent.file(), parent.At(key));
   const std::string base_ref = o.String("base", "", true);
   const Scenario base = ReadScenarioRef(o, "base", base_dir, base_ref);
@@ -168,6 +170,21 @@ std::vector<JobScenario> Generate(const json& g, const Obj& parent, const std::s
     if (!v->is_array() || v->size() != 3) throw o.Error("initial_offset_m", Shown(*v), "must be [dx, dy, dz] in m");
     for (int i = 0; i < 3; ++i) offset[i] = o.Number((*v)[i], "initial_offset_m");
   }
+  // the controllers' nominal model: an explicit vehicle (e.g. one fitted by `auvtune fit`)
+  bool has_nominal_vehicle = false;
+  VehicleParams nominal_vehicle;
+  const std::string nominal_ref = o.String("nominal_vehicle", "");
+  if (!nominal_ref.empty()) {
+    try {
+      nominal_vehicle = LoadVehicle(Resolve(base_dir, nominal_ref));
+    } catch (const ConfigError& e) {
+      throw o.Error("nominal_vehicle", "\"" + nominal_ref + "\"", std::string("cannot be loaded: ") + e.what());
+    }
+    has_nominal_vehicle = true;
+  }
+  if (has_nominal_vehicle && o.Get("nominal_factor")) {
+    throw o.Error("nominal_factor", Shown(g["nominal_factor"]), "give either nominal_factor or nominal_vehicle, not both");
+  }
   if (speed.first < 0) throw o.Error("current_speed", Shown(*o.Get("current_speed")), "must be >= 0 m/s");
   if (factor.first <= 0) throw o.Error("nominal_factor", Shown(*o.Get("nominal_factor")), "must be > 0");
   o.Finish();
@@ -182,13 +199,17 @@ std::vector<JobScenario> Generate(const json& g, const Obj& parent, const std::s
     s.current.speed = Draw(&rng, speed);
     s.current.beta_deg = Draw(&rng, beta);
     s.nominal.factor = Draw(&rng, factor);
+    if (has_nominal_vehicle) {
+      s.nominal.explicit_vehicle = true;
+      s.nominal.vehicle = nominal_vehicle;
+    }
     const double jx = Draw(&rng, {-jitter.second, jitter.second});
     const double jy = Draw(&rng, {-jitter.second, jitter.second});
     s.initial.position += offset + Eigen::Vector3d(jx, jy, 0.0);
-    s.name = base.name + ".g" + std::to_string(k);
+    s.name = base.name + "." + (set >= 0 ? std::to_string(set) : std::string()) + "g" + std::to_string(k);
     js.origin = base_ref + " with current " + std::string(CurrentParams::kKindNames[static_cast<int>(s.current.kind)]) +
-                " V " + Fixed(s.current.speed, 3) + " m/s, beta " + Fixed(s.current.beta_deg, 1) + " deg; nominal x" +
-                Fixed(s.nominal.factor, 3) + "; initial position (" + Fixed(s.initial.position.x(), 2) + ", " +
+                " V " + Fixed(s.current.speed, 3) + " m/s, beta " + Fixed(s.current.beta_deg, 1) + " deg; nominal " +
+                (has_nominal_vehicle ? nominal_ref : "x" + Fixed(s.nominal.factor, 3)) + "; initial position (" + Fixed(s.initial.position.x(), 2) + ", " +
                 Fixed(s.initial.position.y(), 2) + ", " + Fixed(s.initial.position.z(), 2) + ") m";
     s.description = js.origin;
     try {
@@ -219,8 +240,14 @@ std::vector<JobScenario> ReadSet(Obj* job, const std::string& key, const std::st
     }
   }
   if (const json* g = o.Get("generated")) {
-    std::vector<JobScenario> gen = Generate(*g, o, "generated", base_dir);
-    out.insert(out.end(), gen.begin(), gen.end());
+    // one generator object, or an array of them
+    const bool many = g->is_array();
+    for (std::size_t k = 0; k < (many ? g->size() : 1); ++k) {
+      std::vector<JobScenario> gen =
+          Generate(many ? (*g)[k] : *g, o, many ? "generated/" + std::to_string(k) : "generated", base_dir,
+                   many ? static_cast<int>(k) : -1);
+      out.insert(out.end(), gen.begin(), gen.end());
+    }
   }
   o.Finish();
   if (out.empty()) throw job->Error(key, Shown(*v), "is an empty scenario set");
