@@ -1,10 +1,17 @@
 // Benchmarks of the hot path: dynamics, RK4 step, one control step per controller, whole runs.
-// Setup stays outside the timed loops; outputs go through DoNotOptimize.
+//
+// The per-step benchmarks replay states, inputs, measurements and references recorded along a real
+// closed-loop table2 run (GAPPC for the plant; each controller's own run for its Compute()), so
+// they see the same branches and magnitudes as a rollout. Setup and a warm-up pass stay outside the
+// timed loops; outputs go through DoNotOptimize; items are control steps (or model evaluations).
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "auv/config_io.hpp"
 #include "auv/integrator.hpp"
@@ -14,80 +21,112 @@ namespace {
 
 using namespace auv;
 
-State CruiseState() {
-  State x;
-  x << 10.0, -4.0, 30.0, -0.05, 0.8, 1.5, 0.05, -0.02, 0.01, 0.03;
-  return x;
-}
+constexpr double kRecordDuration = 600.0;  // s of table2 recorded: spiral descent and turns
 
-void BM_VehicleDerivatives(benchmark::State& state) {
-  const Scenario sc = LoadScenario("table2");
-  const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
-  const State x = CruiseState();
-  const Input tau(350.0, 10.0, -5.0);
-  State xdot;
-  double t = 0.0;
-  for (auto _ : state) {
-    plant.CalcDerivatives(t, x, tau, &xdot);
-    benchmark::DoNotOptimize(xdot);
-    t += 1e-3;
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-BENCHMARK(BM_VehicleDerivatives);
+// one closed-loop run of `controller` on table2, logged at every control step
+struct Recording {
+  Scenario scenario;
+  std::vector<double> t;
+  std::vector<State> x;
+  std::vector<Input> tau;
+  std::vector<Measurement> meas;
+  std::vector<Reference> refs;
+};
 
-void BM_Rk4Step(benchmark::State& state) {
-  const Scenario sc = LoadScenario("table2");
-  const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
-  Rk4Integrator rk4;
-  const State x0 = CruiseState();
-  State x = x0;
-  const Input tau(350.0, 10.0, -5.0);
-  long k = 0;
-  for (auto _ : state) {
-    rk4.Step(plant, static_cast<double>(k) * 0.01, 0.01, tau, &x);
-    benchmark::DoNotOptimize(x);
-    if (++k == 100000) {  // keep the state in the cruise regime
-      x = x0;
-      k = 0;
-    }
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-BENCHMARK(BM_Rk4Step);
-
-// one Compute() on measurements recorded along a real closed-loop run
-void BM_ControllerStep(benchmark::State& state, const std::string& name) {
-  Scenario sc = LoadScenario("table2");
-  sc.sim.duration = 600.0;
-  sc.metrics.e_l_window = Eigen::Vector2d(500.0, 600.0);
-  ControllerInstance ci = MakeController(name, "", sc);
+const Recording& RecordTable2(const std::string& controller) {
+  static std::map<std::string, std::unique_ptr<Recording>> cache;
+  auto& slot = cache[controller];
+  if (slot) return *slot;
+  slot = std::make_unique<Recording>();
+  Recording& rec = *slot;
+  rec.scenario = LoadScenario("table2");
+  rec.scenario.sim.duration = kRecordDuration;
+  rec.scenario.metrics.e_l_window = Eigen::Vector2d(kRecordDuration - 100.0, kRecordDuration);
+  const Scenario& sc = rec.scenario;
+  ControllerInstance ci = MakeController(controller, "", sc);
   const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
   const Trajectory traj(sc.trajectory);
   SimOptions opt;
   opt.record_log = true;
   const RolloutResult run = Simulate(plant, ci.controller.get(), traj, sc.sim, sc.initial.ToState(), sc.metrics, opt);
-  // replay the logged states through a fresh controller
-  const std::size_t rows = run.log.rows();
-  std::vector<Measurement> meas(rows);
-  std::vector<Reference> refs(rows);
-  for (std::size_t i = 0; i < rows; ++i) {
+  const std::size_t c_x = run.log.column("x"), c_tau = run.log.column("tau1"), c_t = run.log.column("t");
+  for (std::size_t i = 0; i < run.log.rows(); ++i) {
     State x, xdot;
-    for (int j = 0; j < 10; ++j) x[j] = run.log.at(i, 1 + j);
-    plant.CalcDerivatives(run.log.at(i, 0), x, Input::Zero(), &xdot);
-    meas[i] = Measure(x, xdot);
-    traj.Evaluate(run.log.at(i, 0), &refs[i]);
+    for (int j = 0; j < 10; ++j) x[j] = run.log.at(i, c_x + j);
+    const Input tau(run.log.at(i, c_tau), run.log.at(i, c_tau + 1), run.log.at(i, c_tau + 2));
+    const double t = run.log.at(i, c_t);
+    plant.CalcDerivatives(t, x, tau, &xdot);
+    Reference ref;
+    traj.Evaluate(t, &ref);
+    rec.t.push_back(t);
+    rec.x.push_back(x);
+    rec.tau.push_back(tau);
+    rec.meas.push_back(Measure(x, xdot));
+    rec.refs.push_back(ref);
   }
-  ci.controller->Reset();
-  Input tau;
+  return rec;
+}
+
+// x_dot = f(t, x, tau) on the recorded states and inputs, cyclically
+void BM_VehicleDerivatives(benchmark::State& state) {
+  const Recording& rec = RecordTable2("gappc");
+  const Scenario& sc = rec.scenario;
+  const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
+  const std::size_t n = rec.x.size();
+  State xdot;
+  for (std::size_t i = 0; i < n; ++i) plant.CalcDerivatives(rec.t[i], rec.x[i], rec.tau[i], &xdot);  // warm-up
   std::size_t i = 0;
   for (auto _ : state) {
-    ci.controller->Compute(static_cast<double>(i) * sc.sim.control_period, meas[i], refs[i], &tau);
+    plant.CalcDerivatives(rec.t[i], rec.x[i], rec.tau[i], &xdot);
+    benchmark::DoNotOptimize(xdot);
+    if (++i == n) i = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_VehicleDerivatives);
+
+// one RK4 step of h = 0.01 s from each recorded state under its recorded input
+void BM_Rk4Step(benchmark::State& state) {
+  const Recording& rec = RecordTable2("gappc");
+  const Scenario& sc = rec.scenario;
+  const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
+  Rk4Integrator rk4;
+  const std::size_t n = rec.x.size();
+  const double h = sc.sim.control_period;
+  State x;
+  for (std::size_t i = 0; i < n; ++i) {  // warm-up
+    x = rec.x[i];
+    rk4.Step(plant, rec.t[i], h, rec.tau[i], &x);
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    x = rec.x[i];
+    rk4.Step(plant, rec.t[i], h, rec.tau[i], &x);
+    benchmark::DoNotOptimize(x);
+    if (++i == n) i = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Rk4Step);
+
+// one Compute() on the measurements and references recorded along the controller's own table2
+// run, in order, from a reset controller (its internal state evolves as in the run)
+void BM_ControllerStep(benchmark::State& state, const std::string& name) {
+  const Recording& rec = RecordTable2(name);
+  ControllerInstance ci = MakeController(name, "", rec.scenario);
+  Controller* c = ci.controller.get();
+  const std::size_t n = rec.meas.size();
+  Input tau;
+  for (std::size_t i = 0; i < n; ++i) c->Compute(rec.t[i], rec.meas[i], rec.refs[i], &tau);  // warm-up
+  c->Reset();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    c->Compute(rec.t[i], rec.meas[i], rec.refs[i], &tau);
     benchmark::DoNotOptimize(tau);
-    if (++i == rows) {
+    if (++i == n) {  // a new batch replays the run from the start
       state.PauseTiming();
       i = 0;
-      ci.controller->Reset();
+      c->Reset();
       state.ResumeTiming();
     }
   }

@@ -26,6 +26,14 @@ auv_test_executable(core_tests
 )
 
 auv_test_executable(tuner_tests
-    tuner/cli_test.cpp)
+    tuner/bench_table_test.cpp
+    tuner/check_test.cpp
+    tuner/cli_test.cpp
+    tuner/plot_test.cpp
+    tuner/schema_test.cpp)
 target_link_libraries(tuner_tests PRIVATE auv::tuner)
 add_dependencies(tuner_tests auvtune)
+if(TARGET auv_bench)
+  target_compile_definitions(tuner_tests PRIVATE AUV_BENCH_EXE="$<TARGET_FILE:auv_bench>")
+  add_dependencies(tuner_tests auv_bench)
+endif()

@@ -1,9 +1,18 @@
 add_library(auv_tuner
+    src/bench_table.cpp
+    src/check.cpp
     src/compare.cpp
+    src/figures.cpp
+    src/json_schema.cpp
     src/plot.cpp
     src/report.cpp
-    src/report_stamp.cpp)
+    src/report_stamp.cpp
+    "${CMAKE_CURRENT_BINARY_DIR}/report_schema.cpp")
 add_library(auv::tuner ALIAS auv_tuner)
+# the report schema is compiled in, so `auvtune check` validates without the source tree
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schema/report.schema.json)
+file(READ ${PROJECT_SOURCE_DIR}/schema/report.schema.json AUV_REPORT_SCHEMA)
+configure_file(src/report_schema.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/report_schema.cpp @ONLY)
 # the git revision is read at configure time (re-run cmake to refresh it)
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE AUVTUNE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -18,6 +27,8 @@ target_link_libraries(auv_tuner PUBLIC auv::core PRIVATE nlohmann_json::nlohmann
 # the command-line tool: one file per subcommand under src/cli/
 add_executable(auvtune
     src/main.cpp
+    src/cli/bench_command.cpp
+    src/cli/check_command.cpp
     src/cli/command.cpp
     src/cli/compare_command.cpp
     src/cli/fields_command.cpp

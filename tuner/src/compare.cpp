@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "auv/config_io.hpp"
+#include "auv/tuner/report_stamp.hpp"
 
 namespace auv {
 namespace {
@@ -243,8 +244,10 @@ std::string TableMarkdown(const Suite& suite, const TableResult& table) {
 std::string TableJson(const Suite& suite, const TableResult& table, const CompareResult& all) {
   const SuiteScenario& ss = *table.scenario;
   json j;
-  j["tool"] = "auvtune";
-  j["report"] = "compare";
+  // the resolved configuration: the scenario and every controller with its effective gains
+  std::string resolved = ScenarioToJson(ss.scenario);
+  for (const RunRecord& r : table.runs) resolved += r.controller + r.gains_json;
+  StampReport("compare", resolved, all.wall_time_s, &j);
   j["suite"] = suite.name;
   j["suite_source"] = suite.source;
   j["table"] = ss.table;
@@ -253,9 +256,8 @@ std::string TableJson(const Suite& suite, const TableResult& table, const Compar
   j["runs"] = json::array();
   for (const RunRecord& r : table.runs) {
     json run = json::parse(RunReportJson(r));
-    run.erase("scenario");  // given once above
-    run.erase("tool");
-    run.erase("report");
+    run.erase("scenario");  // given once above, with the common header
+    for (const char* k : {"schema_version", "tool", "tool_version", "git_revision", "report"}) run.erase(k);
     j["runs"].push_back(run);
   }
   json paper_values = json::object();

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
       AddCompareCommand(app),
       AddPlotCommand(app),
       AddFieldsCommand(app),
+      AddCheckCommand(app),
+      AddBenchCommand(app),
   };
 
   try {

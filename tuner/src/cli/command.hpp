@@ -49,5 +49,7 @@ Command AddRunCommand(CLI::App& app);
 Command AddCompareCommand(CLI::App& app);
 Command AddPlotCommand(CLI::App& app);
 Command AddFieldsCommand(CLI::App& app);
+Command AddCheckCommand(CLI::App& app);
+Command AddBenchCommand(CLI::App& app);
 
 }  // namespace auv::cli

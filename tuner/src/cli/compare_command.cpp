@@ -14,6 +14,7 @@
 #include "auv/scenario.hpp"
 #include "auv/simulator.hpp"
 #include "auv/tuner/compare.hpp"
+#include "auv/tuner/figures.hpp"
 #include "auv/tuner/plot.hpp"
 #include "auv/tuner/report.hpp"
 #include "cli/command.hpp"
@@ -48,18 +49,24 @@ int Compare(const CompareArgs& a) {
   // render everything first, then write: a failure leaves no partial set of files
   std::vector<std::pair<std::string, std::string>> files;
   std::vector<RunRecord> all;
+  FigureSet figures;
   for (const TableResult& t : res.tables) {
     const std::string stem = (fs::path(a.out) / t.scenario->table).string();
     files.emplace_back(stem + ".md", TableMarkdown(suite, t));
     files.emplace_back(stem + ".json", TableJson(suite, t, res));
     all.insert(all.end(), t.runs.begin(), t.runs.end());
     if (a.figures) {
-      for (std::size_t i = 0; i < t.runs.size(); ++i) {
-        const RunRecord& r = t.runs[i];
-        files.emplace_back((fs::path(a.out) / "figures" / (t.scenario->table + "_" + r.controller + ".svg")).string(),
-                           PlotSvg(t.logs[i], DefaultPanels(),
-                                        t.scenario->table + " / " + r.controller + " (" + OutcomeName(r.outcome) + ")",
-                                        1000));
+      // the paper's figures of this table (gnuplot), and its metrics against the paper's
+      std::vector<LabelledLog> runs;
+      for (std::size_t i = 0; i < t.runs.size(); ++i) runs.push_back({t.runs[i].controller, &t.logs[i]});
+      FigureOptions fo;
+      const Scenario& sc = t.scenario->scenario;
+      fo.windows = {{sc.metrics.e_b_window[0], sc.metrics.e_b_window[1]}, {sc.metrics.e_l_window[0], sc.metrics.e_l_window[1]}};
+      for (const FigureSet& s : {RunFigures(runs, t.scenario->table, t.scenario->table, fo),
+                                 ReportFigures(files.back().second, t.scenario->table + ".json", t.scenario->table, fo)}) {
+        figures.files.insert(figures.files.end(), s.files.begin(), s.files.end());
+        figures.scripts.insert(figures.scripts.end(), s.scripts.begin(), s.scripts.end());
+        figures.images.insert(figures.images.end(), s.images.begin(), s.images.end());
       }
     }
   }
@@ -67,6 +74,19 @@ int Compare(const CompareArgs& a) {
   fs::create_directories(a.figures ? fs::path(a.out) / "figures" : fs::path(a.out), ec);
   if (ec) throw std::runtime_error(a.out + ": cannot create the output folder");
   for (const auto& [path, text] : files) WriteFileAtomically(path, text);
+  if (a.figures) {
+    const std::string dir = (fs::path(a.out) / "figures").string();
+    const std::string gnuplot = FindGnuplot();
+    const std::string error = WriteFigures(dir, figures, gnuplot);
+    if (gnuplot.empty()) {
+      std::cerr << "auvtune: gnuplot not found: wrote the figure data and scripts to " << dir << " without images\n";
+    } else if (!error.empty()) {
+      throw std::runtime_error(error);
+    }
+    for (const std::string& img : gnuplot.empty() ? figures.scripts : figures.images) {
+      files.emplace_back((fs::path(dir) / img).string(), std::string());
+    }
+  }
   std::cout << MetricsTable(all);
   std::printf("suite %s: %zu runs on %d threads in %.2f s; wrote", suite.name.c_str(), all.size(), res.jobs,
               res.wall_time_s);
@@ -89,7 +109,7 @@ Command AddCompareCommand(CLI::App& app) {
   compare_cmd->add_option("--jobs,-j", a->jobs, "Worker threads (0: one per core)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  compare_cmd->add_flag("--figures", a->figures, "Also write OUT/figures/TABLE_CONTROLLER.svg for every run");
+  compare_cmd->add_flag("--figures", a->figures, "Also write the paper's figures of every table to OUT/figures/ (gnuplot data, scripts and PNGs)");
   compare_cmd->add_flag("--progress", a->progress, "Show progress on stderr even when it is not a terminal");
   compare_cmd->add_flag("--quiet,-q", a->quiet, "No progress output");
 

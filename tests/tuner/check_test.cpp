@@ -1,0 +1,207 @@
+// `auvtune check` on synthetic report pairs: within tolerance, regressions, improvements, bad input.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+
+#include "auv/tuner/check.hpp"
+#include "auv/tuner/report_stamp.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result RunAuvtune(const std::string& args) {
+  const std::string cmd = std::string(AUVTUNE_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string Write(const std::string& name, const std::string& text) {
+  // one file set per test: ctest runs the tests of this file in parallel processes
+  const std::string path = ::testing::TempDir() + "/check_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// a run report as `auvtune run --report` writes it, with chosen metrics
+json SyntheticRun(double e_l, const std::string& outcome = "completed") {
+  json j;
+  auv::StampReport("run", "synthetic", 0.5, &j);
+  j["scenario"] = {{"name", "table1"}};
+  j["controller"] = "gappc";
+  j["gains"] = {{"controller", "gappc"}};
+  j["outcome"] = outcome;
+  j["diverged"] = outcome != "completed";
+  j["t_end"] = 2200.0;
+  j["metrics"] = {{"e_l", e_l},           {"e_b", 0.5},      {"E_2", 0.9},         {"L2_tau1", 340.0},
+                  {"L2_tau23", 20.0},     {"max_error", 15.0}, {"settling_time", 41.2}, {"samples", 220001}};
+  return j;
+}
+
+Result Check(const json& report, const json& baseline, const std::string& extra = "") {
+  return RunAuvtune("check " + Write("report.json", report.dump()) + " --baseline " +
+                    Write("baseline.json", baseline.dump()) + " " + extra);
+}
+
+TEST(CheckTest, IdenticalReportsPass) {
+  const Result r = Check(SyntheticRun(0.25), SyntheticRun(0.25));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("0 regressions"), std::string::npos) << r.out;
+}
+
+TEST(CheckTest, LastBitDifferencesPassWithinTolerance) {
+  const Result r = Check(SyntheticRun(0.25 * (1 + 1e-9)), SyntheticRun(0.25));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("worse (within tolerance)"), std::string::npos) << r.out;
+}
+
+TEST(CheckTest, WorseMetricBeyondToleranceFails) {
+  const Result r = Check(SyntheticRun(0.2525), SyntheticRun(0.25));
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("table1/gappc/e_l"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("REGRESSION"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("+1%"), std::string::npos) << r.out;
+}
+
+TEST(CheckTest, BetterMetricPassesAndIsListed) {
+  const Result r = Check(SyntheticRun(0.2), SyntheticRun(0.25));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("better"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 improvements"), std::string::npos) << r.out;
+}
+
+TEST(CheckTest, ToleranceFileWidensTheBound) {
+  const std::string tol = Write("tol.json", R"({"schema_version": 1, "metrics": {"e_l": {"relative": 0.02}}})");
+  EXPECT_EQ(Check(SyntheticRun(0.2525), SyntheticRun(0.25), "--tolerance " + tol).code, 0);
+  EXPECT_EQ(Check(SyntheticRun(0.26), SyntheticRun(0.25), "--tolerance " + tol).code, 1);
+}
+
+TEST(CheckTest, CommittedToleranceAllowsTwoControlPeriodsOfSettlingTime) {
+  const std::string tol = std::string(AUV_SOURCE_DIR) + "/results/baselines/tolerance.json";
+  json later = SyntheticRun(0.25);
+  later["metrics"]["settling_time"] = 41.21;
+  EXPECT_EQ(Check(later, SyntheticRun(0.25), "--tolerance " + tol).code, 0);
+  later["metrics"]["settling_time"] = 41.3;
+  EXPECT_EQ(Check(later, SyntheticRun(0.25), "--tolerance " + tol).code, 1);
+}
+
+TEST(CheckTest, DivergenceIsARegression) {
+  json diverged = SyntheticRun(0.25, "diverged_pitch_limit");
+  diverged["metrics"]["e_l"] = nullptr;
+  const Result r = Check(diverged, SyntheticRun(0.25));
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("outcome changed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no longer exists"), std::string::npos) << r.out;
+}
+
+TEST(CheckTest, MetricMissingFromTheReportIsARegression) {
+  json report = SyntheticRun(0.25);
+  report["metrics"].erase("final_error");  // not required by the schema
+  json baseline = SyntheticRun(0.25);
+  baseline["metrics"]["final_error"] = 0.01;
+  const Result r = Check(report, baseline);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("missing from the report"), std::string::npos) << r.out;
+}
+
+TEST(CheckTest, WallTimeIsNeverCompared) {
+  json slow = SyntheticRun(0.25);
+  slow["wall_time_s"] = 1000.0;
+  EXPECT_EQ(Check(slow, SyntheticRun(0.25)).code, 0);
+}
+
+TEST(CheckTest, MalformedReportExitsTwoNamingTheFile) {
+  const std::string bad = Write("malformed.json", "{\"schema_version\": 1,");
+  const Result r = RunAuvtune("check " + bad + " --baseline " + Write("b.json", SyntheticRun(0.25).dump()));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("_malformed.json"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("malformed JSON"), std::string::npos) << r.out;
+}
+
+TEST(CheckTest, UnknownSchemaVersionExitsTwo) {
+  json future = SyntheticRun(0.25);
+  future["schema_version"] = 2;
+  const Result r = Check(future, SyntheticRun(0.25));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("/schema_version"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unknown schema version"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+}
+
+TEST(CheckTest, ReportViolatingTheSchemaExitsTwoWithPathValueAndRule) {
+  json bad = SyntheticRun(0.25);
+  bad["metrics"]["e_b"] = "small";
+  const Result r = Check(bad, SyntheticRun(0.25));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("/metrics/e_b"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"small\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("must be of type"), std::string::npos) << r.out;
+}
+
+TEST(CheckTest, ReportsOfDifferentKindsExitTwo) {
+  const std::string fit = std::string(AUV_TEST_DATA) + "/reports/fit_synthetic.json";
+  const Result r = RunAuvtune("check " + fit + " --baseline " + Write("run.json", SyntheticRun(0.25).dump()));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("/report"), std::string::npos) << r.out;
+}
+
+TEST(CheckTest, BadToleranceFileExitsTwo) {
+  const std::string tol = Write("badtol.json", R"({"default": {"relative": -1}})");
+  const Result r = Check(SyntheticRun(0.25), SyntheticRun(0.25), "--tolerance " + tol);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("/default/relative"), std::string::npos) << r.out;
+  const std::string unknown = Write("unknowntol.json", R"({"metric": {}})");
+  EXPECT_EQ(Check(SyntheticRun(0.25), SyntheticRun(0.25), "--tolerance " + unknown).code, 2);
+}
+
+TEST(CheckTest, FitResidualsAndTuneObjectiveAreCompared) {
+  const std::string dir = std::string(AUV_TEST_DATA) + "/reports/";
+  std::ifstream in(dir + "fit_synthetic.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  json worse = json::parse(ss.str());
+  worse["residual_rms"]["q"] = 0.0008;
+  const auv::CheckResult res = auv::CheckReport(worse.dump(), "worse.json", ss.str(), "fit.json", "", "");
+  EXPECT_EQ(res.regressions, 1);
+  bool found = false;
+  for (const auto& row : res.rows) found = found || (row.key == "residual_rms/q" && row.status == auv::CheckStatus::kRegression);
+  EXPECT_TRUE(found);
+
+  std::ifstream tin(dir + "tune_synthetic.json");
+  std::stringstream ts;
+  ts << tin.rdbuf();
+  const auv::CheckResult same = auv::CheckReport(ts.str(), "a.json", ts.str(), "b.json", "", "");
+  EXPECT_EQ(same.regressions, 0);
+  EXPECT_EQ(same.rows.front().key, "best_objective");
+  EXPECT_GT(same.rows.size(), 10u);  // best objective + training and validation metrics and outcomes
+}
+
+TEST(CheckTest, CommittedBaselinesPassAgainstThemselves) {
+  for (const char* table : {"table1", "table2"}) {
+    const std::string b = std::string(AUV_SOURCE_DIR) + "/results/baselines/" + table + ".json";
+    const Result r = RunAuvtune("check " + b + " --baseline " + b + " --tolerance " + std::string(AUV_SOURCE_DIR) +
+                                "/results/baselines/tolerance.json");
+    EXPECT_EQ(r.code, 0) << r.out;
+  }
+}
+
+}  // namespace

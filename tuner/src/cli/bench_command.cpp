@@ -1,0 +1,129 @@
+// `auvtune bench`: runs the Google Benchmark program auv_bench and writes OUT/bench.json (its JSON
+// with the report header) and OUT/bench.md (per-controller cost against the 100 Hz period).
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "auv/fields.hpp"
+#include "auv/file_io.hpp"
+#include "auv/tuner/bench_table.hpp"
+#include "cli/command.hpp"
+
+namespace auv::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchArgs {
+  std::string exe;
+  std::string out{"results/bench"};
+  std::string filter;
+  double min_time{0};
+  int repetitions{3};
+};
+
+// auv_bench of the same build: <dir of this executable>/../bench/auv_bench
+std::string DefaultBenchExe() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return "auv_bench";
+  return (self.parent_path().parent_path() / "bench" / "auv_bench").string();
+}
+
+// runs argv[0] with the arguments, stdout/stderr inherited; returns its exit status or -1
+int Spawn(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    ::execv(args[0], args.data());
+    std::perror(args[0]);
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+int Bench(const BenchArgs& a) {
+  const std::string exe = a.exe.empty() ? DefaultBenchExe() : a.exe;
+  if (!fs::is_regular_file(exe) || ::access(exe.c_str(), X_OK) != 0) {
+    throw ConfigError("", "--bench-exe", exe,
+                      "no executable benchmark program here (build it: cmake --build build --target auv_bench)");
+  }
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec || !fs::is_directory(a.out)) throw ConfigError("", "--out", a.out, "cannot create the output folder");
+  const fs::path raw = fs::path(a.out) / (".bench.raw." + std::to_string(::getpid()) + ".json");
+
+  std::vector<std::string> argv = {exe, "--benchmark_out=" + raw.string(), "--benchmark_out_format=json",
+                                   "--benchmark_repetitions=" + std::to_string(a.repetitions)};
+  std::string config = "repetitions=" + std::to_string(a.repetitions);
+  if (!a.filter.empty()) {
+    argv.push_back("--benchmark_filter=" + a.filter);
+    config += ";filter=" + a.filter;
+  }
+  if (a.min_time > 0) {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%.17g", a.min_time);
+    argv.push_back(std::string("--benchmark_min_time=") + buf);
+    config += std::string(";min_time=") + buf;
+  }
+  std::cerr << "bench: running";
+  for (const std::string& s : argv) std::cerr << " " << s;
+  std::cerr << "\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int status = Spawn(argv);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::ifstream in(raw, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  in.close();
+  fs::remove(raw, ec);
+  if (status != 0) {
+    std::cerr << "auvtune: error: " << exe << " exited with status " << status << "\n";
+    return kExitFailure;
+  }
+  const std::string report = StampBenchJson(ss.str(), exe + " output", config, wall);
+  const std::string md = BenchMarkdown(report, "bench.json");
+  const std::string json_path = (fs::path(a.out) / "bench.json").string();
+  const std::string md_path = (fs::path(a.out) / "bench.md").string();
+  WriteFileAtomically(json_path, report);
+  WriteFileAtomically(md_path, md);
+  std::cout << md << "\nwrote " << json_path << " " << md_path << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Command AddBenchCommand(CLI::App& app) {
+  auto a = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Run the Google Benchmark suite (auv_bench) and write OUT/bench.json and OUT/bench.md");
+  cmd->add_option("--bench-exe", a->exe, "Benchmark program (default: ../bench/auv_bench beside auvtune)");
+  cmd->add_option("--out,-o", a->out, "Output folder")->capture_default_str();
+  cmd->add_option("--filter", a->filter, "Only the benchmarks matching this regular expression");
+  cmd->add_option("--min-time", a->min_time,
+                  "Minimum time per benchmark, s (default: Google Benchmark's 0.5 s; 0.05 while developing)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--repetitions", a->repetitions, "Repetitions of each benchmark (median and cv are reported)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  return {cmd, [a] { return Bench(*a); }};
+}
+
+}  // namespace auv::cli
