@@ -8,8 +8,9 @@ set style histogram clustered gap 1
 set style fill solid 0.8 border -1
 set boxwidth 0.9
 set grid ytics
-set key top right
+set key top center horizontal
 set yrange [0:*]
+set offsets 0, 0, graph 0.2, 0
 set title 'e_l'
 plot 'table2_metrics.dat' index 0 using 2:xtic(1) title 'ours', '' index 0 using 3 title 'paper'
 set title 'e_b'

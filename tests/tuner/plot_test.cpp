@@ -141,3 +141,15 @@ TEST(PlotTest, BadInputsExitTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(PlotTest, NewSubcommandsHaveHelp) {
+  for (const char* sub : {"plot", "check", "bench"}) {
+    const Result r = RunAuvtune(std::string(sub) + " --help");
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+}  // namespace

@@ -281,6 +281,7 @@ FigureSet ReportFigures(const std::string& report_text,
     s.name = stem + "_convergence";
     s.body = "set title " + Quote("tuning convergence" + (j.contains("controller") ? ": " + j["controller"].get<std::string>() : std::string())) + "\n";
     s.body += "set xlabel 'evaluation'\nset ylabel 'objective'\nset grid\nset key top right\n";
+    s.body += "set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05\n";
     if (positive) s.body += "set logscale y\n";
     s.body += "plot " + Quote(stem + "_convergence.dat") + " using 1:3 with points pt 7 ps 0.5 lc rgb '#999999' title 'objective', " +
               "'' using 1:2 with steps lw 2 lc rgb '#1f77b4' title 'best so far'\n";
@@ -329,7 +330,8 @@ FigureSet ReportFigures(const std::string& report_text,
     s.height = 700;
     s.body = "set multiplot layout 2,3 title " + Quote(j["table"].get<std::string>() + ": metrics, ours against the paper") + "\n";
     s.body += "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n";
-    s.body += "set boxwidth 0.9\nset grid ytics\nset key top right\nset yrange [0:*]\n";
+    s.body += "set boxwidth 0.9\nset grid ytics\nset key top center horizontal\nset yrange [0:*]\n";
+    s.body += "set offsets 0, 0, graph 0.2, 0\n";
     for (int m = 0; m < 5; ++m) {
       s.body += "set title " + Quote(metrics[m]) + "\n";
       s.body += "plot " + Quote(stem + "_metrics.dat") + " index " + std::to_string(m) +
