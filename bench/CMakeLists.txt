@@ -4,3 +4,11 @@
 add_executable(auv_bench
     bench_core.cpp)
 target_link_libraries(auv_bench PRIVATE auv::tuner auv::core benchmark::benchmark auv_warnings)
+
+# `cmake --build build --target bench-report` = `auvtune bench` into results/bench/
+add_custom_target(bench-report
+    COMMAND auvtune bench --out ${PROJECT_SOURCE_DIR}/results/bench
+    DEPENDS auv_bench auvtune
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    USES_TERMINAL
+    COMMENT "Running the benchmarks (auvtune bench)")

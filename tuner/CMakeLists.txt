@@ -35,4 +35,8 @@ add_executable(auvtune
     src/cli/plot_command.cpp
     src/cli/run_command.cpp)
 target_include_directories(auvtune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# `auvtune bench` records how the benchmarked code was compiled (the same build as auv_bench)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _auv_bt)
+set_source_files_properties(src/cli/bench_command.cpp PROPERTIES COMPILE_DEFINITIONS
+    "AUVTUNE_BUILD_DESCRIPTION=\"${CMAKE_BUILD_TYPE}, ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_auv_bt}}\"")
 target_link_libraries(auvtune PRIVATE auv::tuner auv::core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads auv_warnings)

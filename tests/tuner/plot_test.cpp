@@ -153,3 +153,27 @@ TEST(PlotTest, NewSubcommandsHaveHelp) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(PlotTest, CompareFiguresCoverEveryTable) {
+  if (auv::FindGnuplot().empty()) GTEST_SKIP() << "gnuplot is not installed here (CI installs gnuplot-nox)";
+  const std::string out = Dir("compare");
+  const Result r = RunAuvtune("compare -q --figures --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* table : {"table1", "table2"}) {
+    for (const char* f : {"trajectory", "position_error", "inputs_speeds_angles", "envelopes_gappc", "envelopes_ppc",
+                          "metrics"}) {
+      EXPECT_TRUE(IsPng(out + "/figures/" + table + "_" + f + ".png")) << table << " " << f;
+    }
+    EXPECT_FALSE(fs::exists(out + "/figures/" + std::string(table) + "_envelopes_dcarc.png"));
+  }
+  // the metric windows of the scenario are shaded: e_b [450, 650] s and e_l [1900, 2200] s
+  std::ifstream gp(out + "/figures/table1_position_error.gp");
+  std::stringstream ss;
+  ss << gp.rdbuf();
+  EXPECT_NE(ss.str().find("rect from first 450, graph 0 to first 650"), std::string::npos) << ss.str();
+  EXPECT_NE(ss.str().find("rect from first 1900, graph 0 to first 2200"), std::string::npos) << ss.str();
+}
+
+}  // namespace

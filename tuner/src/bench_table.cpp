@@ -97,9 +97,11 @@ std::string Duration(double ns) {
 }  // namespace
 
 std::string StampBenchJson(const std::string& gbench_json, const std::string& display_name,
-                           const std::string& resolved_config, double wall_time_s) {
+                           const std::string& resolved_config, double wall_time_s,
+                           const std::string& build_description) {
   json j = ParseBench(gbench_json, display_name);
   StampReport("bench", resolved_config, wall_time_s, &j);
+  if (!build_description.empty()) j["auvtune_build"] = build_description;
   return j.dump(2) + "\n";
 }
 
@@ -122,7 +124,9 @@ std::string BenchMarkdown(const std::string& bench_json, const std::string& disp
   if (c.contains("load_avg") && c["load_avg"].is_array() && !c["load_avg"].empty()) {
     md += " Load average at start: " + c["load_avg"].dump() + ".";
   }
-  md += " Git revision `" + j.value("git_revision", std::string("?")) + "`.\n\n";
+  md += " Git revision `" + j.value("git_revision", std::string("?")) + "`";
+  if (j.contains("auvtune_build")) md += ", auvtune built as `" + j["auvtune_build"].get<std::string>() + "`";
+  md += " (`library_build_type` describes the Debian benchmark library, not our code).\n\n";
   md += "Times are CPU times; with repetitions, the median and its coefficient of variation (cv).\n\n";
 
   // per controller: one control step on recorded inputs, and whole scenarios

@@ -19,6 +19,10 @@
 #include "auv/tuner/bench_table.hpp"
 #include "cli/command.hpp"
 
+#ifndef AUVTUNE_BUILD_DESCRIPTION
+#define AUVTUNE_BUILD_DESCRIPTION ""
+#endif
+
 namespace auv::cli {
 namespace {
 
@@ -98,7 +102,7 @@ int Bench(const BenchArgs& a) {
     std::cerr << "auvtune: error: " << exe << " exited with status " << status << "\n";
     return kExitFailure;
   }
-  const std::string report = StampBenchJson(ss.str(), exe + " output", config, wall);
+  const std::string report = StampBenchJson(ss.str(), exe + " output", config, wall, AUVTUNE_BUILD_DESCRIPTION);
   const std::string md = BenchMarkdown(report, "bench.json");
   const std::string json_path = (fs::path(a.out) / "bench.json").string();
   const std::string md_path = (fs::path(a.out) / "bench.md").string();
