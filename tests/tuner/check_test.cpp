@@ -205,3 +205,25 @@ TEST(CheckTest, CommittedBaselinesPassAgainstThemselves) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CheckTest, RepeatedControllersInACompareTableAreComparedInOrder) {
+  const std::string b = std::string(AUV_SOURCE_DIR) + "/results/baselines/table1.json";
+  std::ifstream in(b);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  json base = json::parse(ss.str());
+  base["runs"].push_back(base["runs"][0]);  // e.g. the same controller with tuned gains
+  json report = base;
+  report["runs"][base["runs"].size() - 1]["metrics"]["e_l"] = 10.0;
+  const auv::CheckResult res = auv::CheckReport(report.dump(), "r.json", base.dump(), "b.json", "", "");
+  ASSERT_EQ(res.regressions, 1);
+  for (const auto& row : res.rows) {
+    if (row.status == auv::CheckStatus::kRegression) {
+      EXPECT_EQ(row.key, "table1/" + base["runs"][0]["controller"].get<std::string>() + "#2/e_l");
+    }
+  }
+}
+
+}  // namespace

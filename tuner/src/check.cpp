@@ -54,8 +54,14 @@ Quantities Extract(const json& j, const std::string& name) {
   if (kind == "run") {
     AddMetrics(j["scenario"]["name"].get<std::string>() + "/" + j["controller"].get<std::string>(), j, &q);
   } else if (kind == "compare") {
+    // a run is named by its "label" when it has one (e.g. tuned gains beside the paper's), else by
+    // its controller; a repeated name gets "#2", "#3", ... in report order
+    std::map<std::string, int> seen;
     for (const json& run : j["runs"]) {
-      AddMetrics(j["table"].get<std::string>() + "/" + run["controller"].get<std::string>(), run, &q);
+      std::string id = run.contains("label") && run["label"].is_string() ? run["label"].get<std::string>()
+                                                                         : run["controller"].get<std::string>();
+      if (const int n = ++seen[id]; n > 1) id += "#" + std::to_string(n);
+      AddMetrics(j["table"].get<std::string>() + "/" + id, run, &q);
     }
   } else if (kind == "tune") {
     q.emplace_back("best_objective", j["convergence"].back()["best_objective"]);

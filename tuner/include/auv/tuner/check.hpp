@@ -9,6 +9,11 @@
 /// with the tolerances of its metric (or the defaults), when a run's outcome goes from
 /// "completed" to a divergence, when a finite value becomes null, or when a baseline quantity is
 /// missing from the report. Wall times are never compared.
+///
+/// Quantities are keyed "SCENARIO/CONTROLLER/METRIC" (run), "TABLE/RUN/METRIC" (compare; RUN is the
+/// run's "label" if it has one, else its controller, with "#2", "#3" for repeats), "best_objective"
+/// and "training|validation/SCENARIO/METRIC" (tune), "residual_rms/CHANNEL" and
+/// "validation/prediction_error_rms/CHANNEL" (fit); ".../outcome" for every run.
 
 #include <string>
 #include <vector>
