@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -224,6 +225,57 @@ TEST(CheckTest, RepeatedControllersInACompareTableAreComparedInOrder) {
       EXPECT_EQ(row.key, "table1/" + base["runs"][0]["controller"].get<std::string>() + "#2/e_l");
     }
   }
+}
+
+}  // namespace
+
+namespace {
+
+std::string SlurpFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const std::string kBaselines = std::string(AUV_SOURCE_DIR) + "/results/baselines/";
+
+// what .ci/run does: the default suite, checked against the committed baselines
+TEST(RegressionGateTest, DefaultSuiteMatchesTheCommittedBaselines) {
+  const std::string out = ::testing::TempDir() + "/gate_default";
+  std::filesystem::create_directories(out);
+  ASSERT_EQ(RunAuvtune("compare -q --out " + out).code, 0);
+  for (const char* t : {"table1", "table2"}) {
+    const Result r = RunAuvtune("check " + out + "/" + t + ".json --baseline " + kBaselines + t +
+                                ".json --tolerance " + kBaselines + "tolerance.json");
+    EXPECT_EQ(r.code, 0) << r.out;
+  }
+}
+
+TEST(RegressionGateTest, DetunedControllerFailsTheGate) {
+  // the paper suite with a weaker LOS-PID heading loop
+  const std::string dir = ::testing::TempDir() + "/gate_detuned";
+  std::filesystem::create_directories(dir);
+  json gains = json::parse(SlurpFile(std::string(AUV_SOURCE_DIR) + "/configs/gains/los_pid.default.json"));
+  gains["kp_psi"] = 90.0;
+  std::ofstream(dir + "/los_pid.json") << gains.dump();
+  json suite = json::parse(SlurpFile(std::string(AUV_SOURCE_DIR) + "/configs/suites/paper.json"));
+  const std::string configs = std::string(AUV_SOURCE_DIR) + "/configs/";
+  for (auto& c : suite["controllers"]) {
+    c["gains"] = c["name"] == "los_pid" ? dir + "/los_pid.json"
+                                         : configs + "gains/" + c["gains"].get<std::string>().substr(9);
+  }
+  for (auto& s : suite["scenarios"]) s["scenario"] = configs + "scenarios/" + s["scenario"].get<std::string>().substr(13);
+  std::ofstream(dir + "/suite.json") << suite.dump();
+  const Result run = RunAuvtune("compare " + dir + "/suite.json -q --out " + dir);
+  ASSERT_EQ(run.code, 0) << run.out;
+  const Result r = RunAuvtune("check " + dir + "/table2.json --baseline " + kBaselines + "table2.json --tolerance " +
+                              kBaselines + "tolerance.json");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("table2/los_pid/"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("REGRESSION"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("table2/gappc/"), std::string::npos) << r.out;  // the other controllers are unchanged
+  EXPECT_NE(r.out.find("configuration hash differs"), std::string::npos) << r.out;
 }
 
 }  // namespace
