@@ -188,7 +188,8 @@ FigureSet RunFigures(const std::vector<LabelledLog>& runs,
       s.body = "set multiplot layout " + std::to_string(pairs.size()) + ",2 title " +
                Quote(title + ": " + run.label + " errors inside the prescribed envelopes (right: t in [" + Num(z0) +
                      ", " + Num(z1) + "] s)") + "\n";
-      s.body += "set grid\nset lmargin 12\n";
+      // headroom, so an envelope drawn at the autoscaled limit stays visible
+      s.body += "set grid\nset lmargin 12\nset offsets 0, 0, graph 0.1, graph 0.1\n";
       for (std::size_t k = 0; k < pairs.size(); ++k) {
         const std::string yc = std::to_string(2 + 2 * k), rc = std::to_string(3 + 2 * k);
         const std::string plot = "plot " + Quote(efile) + " using 1:" + yc + " with lines lw 1.2 lc rgb '#1f77b4' title " +
@@ -199,7 +200,7 @@ FigureSet RunFigures(const std::vector<LabelledLog>& runs,
         s.body += k == 0 ? "set key top right\n" : "unset key\n";
         s.body += k + 1 == pairs.size() ? "set xlabel 't [s]'\n" : "unset xlabel\n";
         s.body += "set xrange [" + Num(r0) + ":" + Num(r1) + "]\n" + plot;
-        s.body += "unset ylabel\nset xrange [" + Num(z0) + ":" + Num(z1) + "]\n" + plot;
+        s.body += "unset ylabel\nunset key\nset xrange [" + Num(z0) + ":" + Num(z1) + "]\n" + plot;
       }
       AddScript(s, o, &set);
     }
