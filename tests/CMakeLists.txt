@@ -32,11 +32,19 @@ auv_test_executable(fitter_tests
 target_link_libraries(fitter_tests PRIVATE auv::fitter Ceres::ceres)
 
 auv_test_executable(tuner_tests
+    tuner/bench_table_test.cpp
+    tuner/check_test.cpp
     tuner/cli_test.cpp
     tuner/fit_cli_test.cpp
     tuner/optimizer_test.cpp
+    tuner/plot_test.cpp
+    tuner/schema_test.cpp
     tuner/tune_cli_test.cpp
     tuner/tune_job_test.cpp)
 target_link_libraries(tuner_tests PRIVATE auv::tuner)
 target_include_directories(tuner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(tuner_tests auvtune)
+if(TARGET auv_bench)
+  target_compile_definitions(tuner_tests PRIVATE AUV_BENCH_EXE="$<TARGET_FILE:auv_bench>")
+  add_dependencies(tuner_tests auv_bench)
+endif()

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
       AddFieldsCommand(app),
       AddExciteCommand(app),
       AddFitCommand(app),
+      AddCheckCommand(app),
+      AddBenchCommand(app),
   };
 
   try {

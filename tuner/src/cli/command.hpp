@@ -52,5 +52,7 @@ Command AddFieldsCommand(CLI::App& app);
 Command AddTuneCommand(CLI::App& app);
 Command AddExciteCommand(CLI::App& app);
 Command AddFitCommand(CLI::App& app);
+Command AddCheckCommand(CLI::App& app);
+Command AddBenchCommand(CLI::App& app);
 
 }  // namespace auv::cli
