@@ -111,9 +111,31 @@ TEST(ReportSchemaTest, TuneAndFitExamplesConform) {
 
 TEST(ReportSchemaTest, CommittedResultsConform) {
   for (const char* f : {"results/baselines/table1.json", "results/baselines/table2.json", "results/table1.json",
-                        "results/table2.json", "results/bench/bench.json"}) {
+                        "results/table2.json", "results/bench/bench.json",
+                        "results/identification/fit_clean.json", "results/identification/fit_realistic.json",
+                        "results/identification/dcarc_fitted_tuned.report.json"}) {
     EXPECT_TRUE(Conforms(std::string(AUV_SOURCE_DIR) + "/" + f));
   }
+  int tune_reports = 0;
+  for (const auto& e : fs::directory_iterator(std::string(AUV_SOURCE_DIR) + "/results/tuned")) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 12 && name.compare(name.size() - 12, 12, ".report.json") == 0) {
+      EXPECT_TRUE(Conforms(e.path().string()));
+      ++tune_reports;
+    }
+  }
+  EXPECT_GE(tune_reports, 6);
+}
+
+TEST(ReportSchemaTest, RealTuneReportConformsAndAnEditedOneDoesNot) {
+  const std::string d = Dir("tune");
+  ASSERT_EQ(RunAuvtune("tune " + std::string(AUV_TEST_DATA) + "/tune/job.json -q --out " + d), 0);
+  const std::string report = d + "/short_job.report.json";
+  EXPECT_TRUE(Conforms(report));
+  json j = json::parse(Slurp(report));
+  j["search"].erase("termination");
+  std::ofstream(d + "/edited.json") << j.dump();
+  EXPECT_FALSE(Conforms(d + "/edited.json"));
 }
 
 json Minimal() {

@@ -67,7 +67,10 @@ Quantities Extract(const json& j, const std::string& name) {
     q.emplace_back("best_objective", j["convergence"].back()["best_objective"]);
     for (const char* section : {"training", "validation"}) {
       if (!j.contains(section)) continue;
-      for (const json& s : j[section]) AddMetrics(std::string(section) + "/" + s["scenario"].get<std::string>(), s, &q);
+      // each scenario holds one run per gain set; the tuned gains' run is the one compared
+      for (const json& s : j[section]) {
+        AddMetrics(std::string(section) + "/" + s["scenario"].get<std::string>(), s.contains("tuned") ? s["tuned"] : s, &q);
+      }
     }
   } else if (kind == "fit") {
     for (const auto& [ch, v] : j["residual_rms"].items()) q.emplace_back("residual_rms/" + ch, v);
