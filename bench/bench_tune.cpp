@@ -1,4 +1,5 @@
-// One tuner evaluation batch: the training set of a tuning job (table1 and table2, two full 2200 s
+// One tuner evaluation batch: the training set of a tuning job (table1, table2 and two variations:
+// four full 2200 s
 // runs) simulated at the job's starting gains on 1 or 2 threads. items/s = scenario runs per second.
 
 #include <benchmark/benchmark.h>
