@@ -1,6 +1,6 @@
-// One tuner evaluation batch: the training set of a tuning job (table1, table2 and two variations:
-// four full 2200 s
-// runs) simulated at the job's starting gains on 1 or 2 threads. items/s = scenario runs per second.
+// One tuner evaluation batch: the training set of a tuning job (table1, table2 and two variations,
+// four full 2200 s runs) simulated at the job's starting gains on 1 or 2 threads.
+// items/s = scenario runs per second.
 
 #include <benchmark/benchmark.h>
 
