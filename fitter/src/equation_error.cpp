@@ -115,11 +115,13 @@ std::array<double, kNumFitParams> EquationErrorEstimate(const std::vector<IdentL
     const double v = z[static_cast<Eigen::Index>(j)] / scale[static_cast<Eigen::Index>(j)];
     if (std::isfinite(v)) out[free_idx[j]] = v;
   }
-  // bounds: positive masses and drag, m22 and m33 above m11; otherwise keep the initial value
+  // bounds, with a margin that keeps the start well inside them: masses and drag positive, m22 and
+  // m33 above m11; otherwise keep the initial value
   for (int i = 0; i < kNumFitParams; ++i) {
-    if (i != R && !(out[i] > 0)) out[i] = initial[i];
+    if (i != R && !(out[i] > 1e-3 * initial[i])) out[i] = initial[i];
   }
-  if (!(out[m22] > out[m11]) || !(out[m33] > out[m11])) {
+  if (!(out[m22] - out[m11] > 1e-3 * (initial[m22] - initial[m11])) ||
+      !(out[m33] - out[m11] > 1e-3 * (initial[m33] - initial[m11]))) {
     for (int i : {m11, m22, m33}) out[i] = initial[i];
   }
   return out;

@@ -14,7 +14,8 @@ namespace auv::internal {
 /// e.g. m11 (u_b - u_a) - m22 \int v r + m33 \int w q + X_u \int u + X_uu \int |u| u = \int tau_1,
 /// which is linear in the parameters and needs no differentiated data, stacks the five equations
 /// of every interval and solves for the free parameters (fixed ones move to the right-hand side).
-/// Estimates that break the bounds (not > 0, m22 or m33 not > m11) fall back to `initial`.
+/// Estimates that break the bounds with a margin (not above 1e-3 of the initial value; m22 - m11 or
+/// m33 - m11 not above 1e-3 of the initial difference) fall back to `initial`.
 std::array<double, kNumFitParams> EquationErrorEstimate(const std::vector<IdentLog>& logs,
                                                         const std::array<double, kNumFitParams>& initial,
                                                         const std::array<bool, kNumFitParams>& fixed,

@@ -171,10 +171,15 @@ struct Window {
   std::array<double, kStartSize> state;  // Ceres block
 };
 
+int WindowSteps(const IdentLog& log, double window_s) {
+  return static_cast<int>(std::max(1L, std::lround(window_s / log.dt)));
+}
+
+// consecutive windows sharing their boundary samples; a trailing part shorter than a window is unused
 std::vector<Window> MakeWindows(const std::vector<IdentLog>& logs, double window_s) {
   std::vector<Window> out;
   for (const IdentLog& log : logs) {
-    const int n = static_cast<int>(std::max(1L, std::lround(window_s / log.dt)));
+    const int n = WindowSteps(log, window_s);
     for (std::size_t a = 0; a + static_cast<std::size_t>(n) < log.rows(); a += static_cast<std::size_t>(n)) {
       Window w{&log, a, n, {}};
       for (int i = 0; i < kStartSize; ++i) w.state[i] = log.x[a][kFirstChannel + i];
@@ -298,11 +303,14 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
   settings.w_minus_b = initial.W - initial.B;
   settings.pitch_munk_sign = CoefficientsOf(initial).pitch_munk_sign;
 
-  std::vector<Window> windows = MakeWindows(logs, options.window_s);
-  if (windows.empty()) {
-    throw ConfigError(logs[0].name, "row " + std::to_string(logs[0].rows()), FormatNumber(logs[0].duration()) + " s",
-                      "too short to fit: a log must hold at least one window of " + FormatNumber(options.window_s) + " s");
+  for (const IdentLog& log : logs) {
+    if (log.rows() <= static_cast<std::size_t>(WindowSteps(log, options.window_s))) {
+      throw ConfigError(log.name, "row " + std::to_string(log.rows()), FormatNumber(log.duration()) + " s",
+                        "too short to fit: a log must hold at least one window of " + FormatNumber(options.window_s) +
+                            " s plus one sample");
+    }
   }
+  std::vector<Window> windows = MakeWindows(logs, options.window_s);
 
   // equation-error pass, then the output-error problem
   const std::array<double, kNumFitParams> init_phys = FitVector(initial);
@@ -325,8 +333,11 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
     costs.push_back(cost);
     if (options.anchor == FitOptions::Anchor::kLog) problem.SetParameterBlockConstant(w.state.data());
   }
-  // bounds: masses, inertias and drag positive; m22 - m11, m33 - m11 positive; restoring free
+  // bounds on the free entries: masses, inertias and drag positive; m22 - m11, m33 - m11 positive;
+  // restoring free (fixed entries never move)
   for (int i = 0; i < kNumFitParams - 1; ++i) {
+    if (fixed[i]) continue;
+    block[i] = std::max(block[i], 2e-6);
     problem.SetParameterLowerBound(block.data(), i, 1e-6);
   }
   std::vector<int> fixed_idx;

@@ -49,12 +49,13 @@ TEST(FitTest, RobustLossBeatsPlainLeastSquaresWithOutliers) {
   // outliers on top of the white noise), so the outlier-free fit is the reference
   const IdentLog clean = SyntheticLog(ShortManoeuvre(30.0), RealisticNoise(3, 0.0), "noise");
   const IdentLog dirty = SyntheticLog(ShortManoeuvre(30.0), RealisticNoise(3, 0.01), "outliers");
-  auto fit = [](const IdentLog& log, FitOptions::Loss loss) {
+  auto fit = [](const IdentLog& log, FitOptions::Loss loss, bool covariance = false) {
     FitOptions opt;
     opt.loss = loss;
+    opt.covariance = covariance;
     return FitVehicle({log}, VehicleParams{}.Scaled(1.2), opt);
   };
-  const FitResult ref = fit(clean, FitOptions::Loss::kNone);
+  const FitResult ref = fit(clean, FitOptions::Loss::kNone, true);
   // root-mean-square shift from the reference, in reference standard errors
   auto shift = [&](const FitResult& r) {
     double s2 = 0;
@@ -92,6 +93,7 @@ TEST(FitTest, StandardErrorsShrinkAsTheLogGrows) {
 TEST(FitTest, FixedParametersKeepTheirInitialValues) {
   const IdentLog log = SyntheticLog(ShortManoeuvre(20.0), SensorNoise{}, "clean");
   FitOptions opt;
+  opt.covariance = false;
   opt.fixed = {"m55", "Mqq", "restoring"};
   const VehicleParams initial = VehicleParams{}.Scaled(1.1);
   const FitResult r = FitVehicle({log}, initial, opt);
@@ -143,7 +145,9 @@ TEST(FitTest, WithoutYawExcitationOnlyTheYawAndSwayTermsAreFlagged) {
   m.yaw_moment = 0.0;
   m.chirp_amplitude = 0.0;
   const IdentLog log = SyntheticLog(m, RealisticNoise(4, 0.0), "no_yaw");
-  const FitResult r = FitVehicle({log}, VehicleParams{}.Scaled(1.2), FitOptions{});
+  FitOptions opt;
+  opt.max_iterations = 15;  // the solver wanders along the null directions; the verdicts do not need it
+  const FitResult r = FitVehicle({log}, VehicleParams{}.Scaled(1.2), opt);
   ASSERT_TRUE(r.covariance_ok);
   for (int i : {7, 8, 13, 14}) {  // Yv, Yvv, Nr, Nrr
     EXPECT_FALSE(r.parameters[i].well_determined) << r.parameters[i].name;
@@ -164,7 +168,7 @@ TEST(FitTest, ReAnchoredWindowsAndSeveralLogsAlsoRecoverTheModel) {
   opt.anchor = FitOptions::Anchor::kLog;
   const FitResult r = FitVehicle({a, b}, VehicleParams{}.Scaled(1.2), opt);
   const auto truth = FitVector(VehicleParams{});
-  EXPECT_EQ(r.windows, 24);
+  EXPECT_EQ(r.windows, 24);  // 12 windows of 1 s per 12 s log
   for (int i = 0; i < kNumFitParams; ++i) EXPECT_LT(RelativeError(r.parameters[i], truth[i]), 1e-6) << r.parameters[i].name;
 }
 

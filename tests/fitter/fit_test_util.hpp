@@ -18,9 +18,13 @@ inline ExcitationParams ShortManoeuvre(double duration) {
   return p;
 }
 
-/// The log of `manoeuvre` on the table1 plant (paper vehicle, no current), with `noise` applied.
+/// The log of `manoeuvre` on the table1 plant (paper vehicle, no current), with `noise` applied,
+/// sampled at 50 Hz (half the scenario's rate, to keep the sanitizer build of the suite fast; the
+/// fitter integrates at the log step, as the simulator did, so recovery stays exact).
 inline IdentLog SyntheticLog(const ExcitationParams& manoeuvre, const SensorNoise& noise, const std::string& name) {
-  RolloutResult r = RunExcitation(LoadScenario("table1"), manoeuvre);
+  Scenario sc = LoadScenario("table1");
+  sc.sim.control_period = 0.02;
+  RolloutResult r = RunExcitation(sc, manoeuvre);
   AddSensorNoise(noise, &r.log);
   return ToIdentLog(r.log, name, 3);
 }
