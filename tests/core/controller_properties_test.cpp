@@ -141,14 +141,18 @@ namespace {
 // every named reconstruction option that keeps the loop stable on the paper scenarios must run them
 // to the end; the ones that do not (documented in results/README.md) are reported as outcomes
 struct OptionCase {
+  const char* name;        // test name suffix
   const char* controller;
-  const char* gains;  // JSON fields on top of the defaults
+  const char* gains;       // JSON fields on top of the defaults
 };
+// gtest prints the case in test listings: show the option, not the pointer bytes
+void PrintTo(const OptionCase& c, std::ostream* os) { *os << c.controller << " " << c.gains; }
 
 class ControllerOptionTest : public ::testing::TestWithParam<OptionCase> {};
 
 TEST_P(ControllerOptionTest, OptionRunsBothPaperScenariosToTheEnd) {
-  const std::string path = ::testing::TempDir() + "/option_" + GetParam().controller + ".json";
+  // one file per case: ctest runs the cases in parallel processes
+  const std::string path = ::testing::TempDir() + "/option_" + GetParam().name + ".json";
   std::ofstream(path) << "{\"controller\": \"" << GetParam().controller << "\", " << GetParam().gains << "}";
   for (const char* name : {"table1", "table2"}) {
     const Scenario sc = LoadScenario(name);
@@ -163,12 +167,17 @@ TEST_P(ControllerOptionTest, OptionRunsBothPaperScenariosToTheEnd) {
 
 INSTANTIATE_TEST_SUITE_P(
     NamedOptions, ControllerOptionTest,
-    ::testing::Values(OptionCase{"gappc", R"("reset_floor": false)"}, OptionCase{"gappc", R"("event_trigger": false)"},
-                      OptionCase{"gappc", R"("saturate": true)"}, OptionCase{"gappc", R"("los_tangent_distance": 0.5)"},
-                      OptionCase{"gappc", R"("xi_eps": 0.01, "u_floor": 0.5)"}, OptionCase{"ppc", R"("saturate": true)"},
-                      OptionCase{"ppc", R"("rho1_inf": [0.1, 0.1, 0.1])"}, OptionCase{"dcarc", R"("saturate": true)"},
-                      OptionCase{"dcarc", R"("h1": [30, 0.5, 0.5], "h2": [10, 10])"},
-                      OptionCase{"los_pid", R"("drag_feedforward": true)"}));
+    ::testing::Values(OptionCase{"gappc_no_reset_floor", "gappc", R"("reset_floor": false)"},
+                      OptionCase{"gappc_no_trigger", "gappc", R"("event_trigger": false)"},
+                      OptionCase{"gappc_saturate", "gappc", R"("saturate": true)"},
+                      OptionCase{"gappc_los_tangent", "gappc", R"("los_tangent_distance": 0.5)"},
+                      OptionCase{"gappc_xi_eps_u_floor", "gappc", R"("xi_eps": 0.01, "u_floor": 0.5)"},
+                      OptionCase{"ppc_saturate", "ppc", R"("saturate": true)"},
+                      OptionCase{"ppc_wide_rho1_inf", "ppc", R"("rho1_inf": [0.1, 0.1, 0.1])"},
+                      OptionCase{"dcarc_saturate", "dcarc", R"("saturate": true)"},
+                      OptionCase{"dcarc_robust_term", "dcarc", R"("h1": [30, 0.5, 0.5], "h2": [10, 10])"},
+                      OptionCase{"los_pid_drag_feedforward", "los_pid", R"("drag_feedforward": true)"}),
+    [](const ::testing::TestParamInfo<OptionCase>& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace auv
