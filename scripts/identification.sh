@@ -37,4 +37,6 @@ fit realistic "$work/realistic_600s.csv"   # the 600 s log; its wall time is the
 
 # 4. compare on the true plant: DCARC(nominal 1.2x) beside DCARC(fitted) and DCARC(exact)
 "$exe" compare configs/suites/identification.json --out "$out" -q
+# residual and convergence figures (gnuplot)
+"$exe" plot "$out"/fit_*.json "$out/dcarc_fitted_tuned.report.json" --out "$out/figures"
 echo "identification: results in $out"

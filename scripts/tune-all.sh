@@ -12,3 +12,5 @@ for c in gappc ppc dcarc los_pid; do
   "$auvtune" tune "configs/tune/equal/$c.json" --out results/tuned "$@"
 done
 "$auvtune" compare configs/suites/tuned.json --out results/tuned/compare "$@"
+# convergence figures of every job (gnuplot; best objective against evaluations)
+"$auvtune" plot results/tuned/*.report.json --out results/tuned/figures
