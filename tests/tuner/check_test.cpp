@@ -13,35 +13,14 @@
 
 #include <sys/wait.h>
 
+#include "tuner/cli_util.hpp"
+
 #include "auv/tuner/check.hpp"
 #include "auv/tuner/report_stamp.hpp"
 
 namespace {
 
 using nlohmann::json;
-
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result RunAuvtune(const std::string& args) {
-  const std::string cmd = std::string(AUVTUNE_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-std::string Write(const std::string& name, const std::string& text) {
-  // one file set per test: ctest runs the tests of this file in parallel processes
-  const std::string path = ::testing::TempDir() + "/check_" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 // a run report as `auvtune run --report` writes it, with chosen metrics
 json SyntheticRun(double e_l, const std::string& outcome = "completed") {

@@ -17,8 +17,9 @@ struct Result {
   std::string out;  // stdout and stderr together
 };
 
-inline Result RunAuvtune(const std::string& args) {
-  const std::string cmd = std::string(AUVTUNE_EXE) + " " + args + " 2>&1";
+// runs auvtune with `args` (and `env` assignments before it); stdout and stderr together
+inline Result RunAuvtune(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " " + std::string(AUVTUNE_EXE) + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;

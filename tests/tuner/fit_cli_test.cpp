@@ -11,37 +11,17 @@
 
 #include <sys/wait.h>
 
+#include "tuner/cli_util.hpp"
+
 namespace {
-
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result Auvtune(const std::string& args) {
-  const std::string cmd = std::string(AUVTUNE_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 std::string Tmp(const std::string& name) { return ::testing::TempDir() + "/fitcli_" + name; }
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(FitCliTest, ExciteThenFitWritesAVehicleAndAStampedReport) {
   const std::string log = Tmp("clean.csv"), val = Tmp("val.csv"), veh = Tmp("fitted.json"), rep = Tmp("fit.json");
-  ASSERT_EQ(Auvtune("excite table1 --duration 12 --out " + log).code, 0);
-  ASSERT_EQ(Auvtune("excite table1 --duration 5 --out " + val).code, 0);
-  const Result r = Auvtune("fit " + log + " --out " + veh + " --report " + rep + " --validate " + val +
+  ASSERT_EQ(RunAuvtune("excite table1 --duration 12 --out " + log).code, 0);
+  ASSERT_EQ(RunAuvtune("excite table1 --duration 5 --out " + val).code, 0);
+  const Result r = RunAuvtune("fit " + log + " --out " + veh + " --report " + rep + " --validate " + val +
                            " --initial-factor 1.2");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(Slurp(rep));
@@ -61,14 +41,14 @@ TEST(FitCliTest, ExciteThenFitWritesAVehicleAndAStampedReport) {
   const std::string sc = Tmp("nominal_fitted.json");
   std::ofstream(sc) << R"({"name": "s", "sim": {"duration": 20}, "metrics": {"e_l_window": [10, 20], "e_b_window": [0, 10]},
     "nominal_model": {"vehicle": ")" << veh << R"("}})";
-  const Result run = Auvtune("run " + sc + " -c dcarc -q");
+  const Result run = RunAuvtune("run " + sc + " -c dcarc -q");
   EXPECT_EQ(run.code, 0) << run.out;
 }
 
 TEST(FitCliTest, LogWithoutAColumnExitsTwoNamingIt) {
   const std::string bad = Tmp("nocol.csv");
   std::ofstream(bad) << "t,x,y,z,theta,psi,u,v,w,q,r,tau1,tau2\n0,0,0,0,0,0,1,0,0,0,0,1,0\n";
-  const Result r = Auvtune("fit " + bad + " --out " + Tmp("v.json"));
+  const Result r = RunAuvtune("fit " + bad + " --out " + Tmp("v.json"));
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("column tau3"), std::string::npos) << r.out;
 }
@@ -79,7 +59,7 @@ TEST(FitCliTest, NaNRowExitsTwoNamingRowAndColumn) {
   out << "t,x,y,z,theta,psi,u,v,w,q,r,tau1,tau2,tau3\n";
   for (int i = 0; i < 5; ++i) out << 0.01 * i << ",0,0,0,0,0," << (i == 2 ? "nan" : "1") << ",0,0,0,0,1,0,0\n";
   out.close();
-  const Result r = Auvtune("fit " + bad + " --out " + Tmp("v.json"));
+  const Result r = RunAuvtune("fit " + bad + " --out " + Tmp("v.json"));
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("row 3, column u"), std::string::npos) << r.out;
 }
@@ -87,7 +67,7 @@ TEST(FitCliTest, NaNRowExitsTwoNamingRowAndColumn) {
 TEST(FitCliTest, UnknownFitConfigFieldExitsTwo) {
   const std::string cfg = Tmp("cfg.json");
   std::ofstream(cfg) << R"({"window": 1.0})";
-  const Result r = Auvtune("fit x.csv --out " + Tmp("v.json") + " --config " + cfg);
+  const Result r = RunAuvtune("fit x.csv --out " + Tmp("v.json") + " --config " + cfg);
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("unknown field"), std::string::npos) << r.out;
 }
@@ -110,7 +90,7 @@ TEST(FitCliTest, CompareShowsTheDcarcOnTwoNominalModelsSideBySide) {
       {"name": "dcarc", "label": "dcarc_fitted", "nominal_model": {"vehicle": ")" + vehicle + R"("}}],
     "scenarios": [{"table": "t", "scenario": "fitcli_short.json"}]})");
   const std::string out = dir + "/fitcli_compare";
-  const Result r = Auvtune("compare " + suite + " --out " + out + " -q");
+  const Result r = RunAuvtune("compare " + suite + " --out " + out + " -q");
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string md = Slurp(out + "/t.md");
   EXPECT_NE(md.find("| DCARC |"), std::string::npos) << md;
@@ -130,7 +110,7 @@ TEST(FitCliTest, SuiteEntriesNeedDistinctLabels) {
   WriteFile(suite, R"({"name": "ident", "controllers": [{"name": "dcarc"},
       {"name": "dcarc", "nominal_model": {"factor": 1.0}}],
     "scenarios": [{"table": "t", "scenario": "fitcli_short2.json"}]})");
-  const Result r = Auvtune("compare " + suite + " --out " + dir + "/fitcli_never -q");
+  const Result r = RunAuvtune("compare " + suite + " --out " + dir + "/fitcli_never -q");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("/controllers/1/name"), std::string::npos) << r.out;
 }

@@ -13,24 +13,11 @@
 
 #include "auv/tuner/figures.hpp"
 
+#include "tuner/cli_util.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result RunAuvtune(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " + std::string(AUVTUNE_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 std::string Dir(const std::string& name) {
   // per test: ctest runs the tests of this file in parallel processes

@@ -12,6 +12,7 @@
 
 #include "auv/config_io.hpp"
 #include "auv/fields.hpp"
+#include "auv/suite.hpp"
 
 namespace auv {
 
@@ -319,15 +320,8 @@ const std::vector<std::string>& TunableMetricNames() {
 }
 
 double TuneMetric(const Metrics& m, const std::string& name, double t_end) {
-  if (name == "e_l") return m.e_l;
-  if (name == "e_b") return m.e_b;
-  if (name == "E_2") return m.E_2;
-  if (name == "L2_tau1") return m.L2_tau1;
-  if (name == "L2_tau23") return m.L2_tau23;
-  if (name == "max_error") return m.max_error;
-  if (name == "final_error") return m.final_error;
-  if (name == "settling_time") return std::isnan(m.settling_time) ? t_end : m.settling_time;
-  throw std::out_of_range("unknown metric " + name);
+  if (name == "settling_time" && std::isnan(m.settling_time)) return t_end;  // still outside the band at the end
+  return MetricByName(m, name);
 }
 
 std::vector<double> TuneJob::Values(const std::vector<double>& unit_x) const {
