@@ -5,6 +5,7 @@ add_library(auv_tuner
     src/figures.cpp
     src/json_schema.cpp
     src/optimizer.cpp
+    src/parallel.cpp
     src/plot.cpp
     src/report.cpp
     src/report_stamp.cpp

@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <memory>
 #include <mutex>
-#include <thread>
 
 #include "auv/config_io.hpp"
+#include "auv/tuner/parallel.hpp"
 #include "auv/tuner/report_stamp.hpp"
 
 namespace auv {
@@ -147,45 +147,37 @@ CompareResult RunSuite(const Suite& suite, const CompareOptions& options) {
       tasks.push_back(std::move(t));
     }
   }
-  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int jobs = std::clamp(options.jobs > 0 ? options.jobs : hw, 1, static_cast<int>(std::max<std::size_t>(1, tasks.size())));
+  const int jobs = std::min(ResolveThreads(options.jobs), static_cast<int>(std::max<std::size_t>(1, tasks.size())));
   out.jobs = jobs;
-  std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   std::vector<std::string> errors(tasks.size());
-  auto worker = [&] {
-    for (std::size_t i = next++; i < tasks.size(); i = next++) {
-      Task& t = tasks[i];
-      try {
-        const Scenario& sc = suite.scenarios[t.table].scenario;
-        const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
-        const Trajectory traj(sc.trajectory);
-        const auto s0 = std::chrono::steady_clock::now();
-        SimOptions sim_opt;
-        sim_opt.record_log = options.log_every > 0;
-        sim_opt.log_every = std::max(1, options.log_every);
-        RolloutResult r = Simulate(plant, t.controller.get(), traj, sc.sim, sc.initial.ToState(), sc.metrics, sim_opt);
-        t.log = std::move(r.log);
-        t.record.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
-        t.record.outcome = r.outcome;
-        t.record.message = r.message;
-        t.record.t_end = r.t_end;
-        t.record.metrics = r.metrics;
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
-      }
-      const int n = ++done;
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(n, static_cast<int>(tasks.size()));
-      }
+  ParallelFor(static_cast<int>(tasks.size()), jobs, [&](int i) {
+    Task& t = tasks[i];
+    try {
+      const Scenario& sc = suite.scenarios[t.table].scenario;
+      const Plant plant(VehicleModel(sc.vehicle), Current(sc.current));
+      const Trajectory traj(sc.trajectory);
+      const auto s0 = std::chrono::steady_clock::now();
+      SimOptions sim_opt;
+      sim_opt.record_log = options.log_every > 0;
+      sim_opt.log_every = std::max(1, options.log_every);
+      RolloutResult r = Simulate(plant, t.controller.get(), traj, sc.sim, sc.initial.ToState(), sc.metrics, sim_opt);
+      t.log = std::move(r.log);
+      t.record.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+      t.record.outcome = r.outcome;
+      t.record.message = r.message;
+      t.record.t_end = r.t_end;
+      t.record.metrics = r.metrics;
+    } catch (const std::exception& e) {
+      errors[i] = e.what();
     }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (std::thread& th : pool) th.join();
+    const int n = ++done;
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(n, static_cast<int>(tasks.size()));
+    }
+  });
   for (const std::string& e : errors) {
     if (!e.empty()) throw std::runtime_error("compare: " + e);
   }

@@ -3,21 +3,18 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <fstream>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "auv/config_io.hpp"
 #include "auv/fields.hpp"
 #include "auv/plant.hpp"
 #include "auv/simulator.hpp"
 #include "auv/trajectory.hpp"
+#include "auv/tuner/parallel.hpp"
 #include "auv/tuner/report_stamp.hpp"
 
 namespace auv {
@@ -90,32 +87,6 @@ std::string Sig(double x) {
 }  // namespace
 
 // ---------------------------------------------------------------- parallel simulation
-
-void ParallelFor(int count, int threads, const std::function<void(int)>& f) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, count);
-  if (threads <= 1) {
-    for (int i = 0; i < count; ++i) f(i);
-    return;
-  }
-  std::atomic<int> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    for (int i = next++; i < count; i = next++) {
-      try {
-        f(i);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
 
 std::vector<ScenarioRun> RunGains(const TuneJob& job, const std::string& gains_json, const std::vector<JobScenario>& set,
                                   int threads) {
@@ -232,7 +203,7 @@ PointValue TuneObjective::operator()(const std::vector<double>& unit_x) const {
 TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   TuneResult out;
-  out.threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  out.threads = ResolveThreads(options.threads);
 
   // the starting gains fix the normalizers
   const std::vector<ScenarioRun> start_runs = RunGains(job, job.start_gains_json, job.training, out.threads);

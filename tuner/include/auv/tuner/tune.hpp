@@ -32,9 +32,6 @@ struct ScenarioRun {
   double score{0};
 };
 
-/// Runs `f(i)` for i in [0, count) on `threads` threads (0: one per core). Exceptions propagate.
-void ParallelFor(int count, int threads, const std::function<void(int)>& f);
-
 /// Simulates `gains_json` (a full gains object for job.controller) on every scenario of `set`.
 std::vector<ScenarioRun> RunGains(const TuneJob& job, const std::string& gains_json, const std::vector<JobScenario>& set,
                                   int threads);
