@@ -57,9 +57,6 @@ bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-// uniform in [0, 1) from 53 random bits: the same on every platform (std:: distributions are not)
-double Uniform01(std::mt19937_64* rng) { return static_cast<double>((*rng)() >> 11) * 0x1.0p-53; }
-
 // the state shared by the NLopt callbacks of every phase
 class Search {
  public:

@@ -27,14 +27,12 @@ std::string RunReportJson(const RunRecord& r) {
   return j.dump(2) + "\n";
 }
 
-namespace {
-std::string Cell(double x, int prec) {
+std::string FixedOrDash(double x, int prec) {
   if (!std::isfinite(x)) return "-";
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.*f", prec, x);
   return buf;
 }
-}  // namespace
 
 std::string MetricsTable(const std::vector<RunRecord>& records) {
   char line[256];
@@ -45,9 +43,9 @@ std::string MetricsTable(const std::vector<RunRecord>& records) {
   for (const RunRecord& r : records) {
     const Metrics& m = r.metrics;
     std::snprintf(line, sizeof(line), "%-10s %-14s %9s %9s %9s %10s %10s %9s %9s  %s\n", r.scenario.c_str(),
-                  (r.label.empty() ? r.controller : r.label).c_str(), Cell(m.e_l, 4).c_str(), Cell(m.e_b, 4).c_str(), Cell(m.E_2, 4).c_str(),
-                  Cell(m.L2_tau1, 2).c_str(), Cell(m.L2_tau23, 2).c_str(), Cell(m.max_error, 3).c_str(),
-                  Cell(m.settling_time, 1).c_str(), OutcomeName(r.outcome));
+                  (r.label.empty() ? r.controller : r.label).c_str(), FixedOrDash(m.e_l, 4).c_str(), FixedOrDash(m.e_b, 4).c_str(), FixedOrDash(m.E_2, 4).c_str(),
+                  FixedOrDash(m.L2_tau1, 2).c_str(), FixedOrDash(m.L2_tau23, 2).c_str(), FixedOrDash(m.max_error, 3).c_str(),
+                  FixedOrDash(m.settling_time, 1).c_str(), OutcomeName(r.outcome));
     out += line;
   }
   return out;

@@ -15,6 +15,7 @@
 #include "auv/simulator.hpp"
 #include "auv/trajectory.hpp"
 #include "auv/tuner/parallel.hpp"
+#include "auv/tuner/report.hpp"
 #include "auv/tuner/report_stamp.hpp"
 
 namespace auv {
@@ -68,13 +69,6 @@ json ValueJson(const PointValue& v) {
   j["constraints"] = json::array();
   for (const double c : v.constraints) j["constraints"].push_back(Finite(c));
   return j;
-}
-
-std::string Cell(double x, int prec) {
-  if (!std::isfinite(x)) return "-";
-  char buf[40];
-  std::snprintf(buf, sizeof(buf), "%.*f", prec, x);
-  return buf;
 }
 
 std::string Sig(double x) {
@@ -243,7 +237,8 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
     GainsEvaluation e;
     e.label = label;
     e.gains_json = g;
-    e.training = RunGains(job, g, job.training, out.threads);
+    // the start gains' training runs were simulated above (they fixed the normalizers)
+    e.training = label == "start" ? start_runs : RunGains(job, g, job.training, out.threads);
     e.training_value = objective.Evaluate(&e.training);
     if (!job.validation.empty()) {
       e.validation = RunGains(job, g, job.validation, out.threads);
@@ -416,13 +411,13 @@ std::string TuneSummaryMarkdown(const TuneJob& job, const TuneResult& r) {
       for (const GainsEvaluation& e : r.evaluations) {
         const ScenarioRun& s = (training ? e.training : e.validation)[i];
         md << "| " << s.scenario << " | " << e.label;
-        for (const char* m : metrics) md << " | " << Cell(TuneMetric(s.metrics, m, s.t_end), 4);
-        md << " | " << Cell(s.score, 4) << " | " << (s.invalid_gains ? "invalid gains" : OutcomeName(s.outcome)) << " |\n";
+        for (const char* m : metrics) md << " | " << FixedOrDash(TuneMetric(s.metrics, m, s.t_end), 4);
+        md << " | " << FixedOrDash(s.score, 4) << " | " << (s.invalid_gains ? "invalid gains" : OutcomeName(s.outcome)) << " |\n";
       }
     }
     md << "\n| gains | objective (" << AggregateName(job.objective.aggregate) << " score) |\n|---|---|\n";
     for (const GainsEvaluation& e : r.evaluations) {
-      md << "| " << e.label << " | " << Cell((training ? e.training_value : e.validation_value).objective, 4) << " |\n";
+      md << "| " << e.label << " | " << FixedOrDash((training ? e.training_value : e.validation_value).objective, 4) << " |\n";
     }
   }
   if (!job.validation.empty()) {

@@ -135,11 +135,8 @@ Scenario ReadScenarioRef(const Obj& o, const std::string& key, const std::string
   }
 }
 
-// uniform in [lo, hi] from 53 random bits (the same on every platform)
-double Draw(std::mt19937_64* rng, std::pair<double, double> r) {
-  const double u = static_cast<double>((*rng)() >> 11) * 0x1.0p-53;
-  return r.first + (r.second - r.first) * u;
-}
+// uniform in [lo, hi] (Uniform01: the same on every platform)
+double Draw(std::mt19937_64* rng, std::pair<double, double> r) { return r.first + (r.second - r.first) * Uniform01(rng); }
 
 std::string Fixed(double x, int prec) {
   std::ostringstream s;

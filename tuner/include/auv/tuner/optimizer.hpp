@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,10 @@ std::string LocalAlgorithmNames();
 /// Runs the search. Throws std::invalid_argument on bad options; never throws for a bad point
 /// (the problem must return finite values).
 OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions& options, const SearchHooks& hooks);
+
+/// Uniform in [0, 1) from the top 53 bits of one draw: the same sequence on every platform (the
+/// std:: distributions are implementation-defined). Used for random starts and generated scenarios.
+inline double Uniform01(std::mt19937_64* rng) { return static_cast<double>((*rng)() >> 11) * 0x1.0p-53; }
 
 /// Is `a` a better result than `b`? Feasible beats infeasible; then lower objective (feasible) or
 /// lower violation (infeasible).

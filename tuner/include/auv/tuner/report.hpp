@@ -26,6 +26,8 @@ struct RunRecord {
 
 /// JSON text of one run: {"tool", "version", "scenario", "controller", "gains", "outcome", "metrics", ...}.
 std::string RunReportJson(const RunRecord& record);
+/// `x` with `prec` decimals, or "-" when it is not finite (a metric that does not exist).
+std::string FixedOrDash(double x, int prec);
 /// Fixed-width text table of runs (one row per run).
 std::string MetricsTable(const std::vector<RunRecord>& records);
 
