@@ -25,7 +25,7 @@ struct FitArgs {
   std::string out;
   std::string report;
   std::string config;
-  std::string initial{"vehicles/paper.json"};
+  std::string initial;  // empty: the paper vehicle, said on stderr
   double initial_factor{1.0};
   std::string validate;
   int threads{0};
@@ -44,10 +44,15 @@ int Run(const FitArgs& a) {
   if (!a.config.empty()) opt = LoadFitOptions(a.config);
   if (a.threads > 0) opt.threads = a.threads;
   if (a.verbose) opt.verbose = true;
-  const VehicleParams initial = LoadVehicle(a.initial).Scaled(a.initial_factor);
+  const std::string initial_path = a.initial.empty() ? "vehicles/paper.json" : a.initial;
+  const VehicleParams initial = ScaledStart(LoadVehicle(initial_path), a.initial_factor);
   // a log must hold one window plus a sample; the exact window check is in FitVehicle
   std::vector<IdentLog> logs;
   for (const std::string& path : a.logs) logs.push_back(LoadIdentLog(path, 3));
+  if (a.initial.empty()) {  // said once the inputs are read, so a bad input still gets a one-line error
+    std::cerr << "auvtune fit: NOTE no --initial given: starting from the paper's vehicle (vehicles/paper.json), "
+                 "whose W, B, z_G and z_B are held or used as the start; give your vehicle's file with --initial\n";
+  }
   const FitResult res = FitVehicle(logs, initial, opt);
   PredictionError val;
   const bool validate = !a.validate.empty() && !res.failed;
@@ -55,7 +60,7 @@ int Run(const FitArgs& a) {
 
   report::FitReportInputs in;
   in.logs = a.logs;
-  in.initial_vehicle = a.initial + " x " + FormatNumber(a.initial_factor);
+  in.initial_vehicle = initial_path + " x " + FormatNumber(a.initial_factor);
   in.options = opt;
   in.validation = validate ? &val : nullptr;
   in.validation_log = a.validate;
@@ -95,8 +100,14 @@ Command AddFitCommand(CLI::App& app) {
       .Option("--out,-o", &a->out, "Write the fitted vehicle JSON here", true)
       .Option("--report", &a->report, "Write the fit report JSON here")
       .Option("--config", &a->config, "Fit JSON (configs/fit/*.json): windows, loss, weights, fixed parameters")
-      .Option("--initial", &a->initial, "Vehicle file giving the initial and the fixed values, W, B, z_B")
-      .Option("--initial-factor", &a->initial_factor, "Scale the initial vehicle by this factor (> 0; default 1)")
+      .Option("--initial",
+              &a->initial,
+              "Vehicle file giving the start, the fixed values and W, B, z_G, z_B (default: the paper's "
+              "vehicle, with a note on stderr)")
+      .Option("--initial-factor",
+              &a->initial_factor,
+              "Scale the start's masses, inertias and drag by this factor (> 0; default 1; W, B, z_G, z_B "
+              "unscaled)")
       .Option("--validate", &a->validate, "Held-out CSV log: report the fitted model's prediction error on it")
       .Option("--threads", &a->threads, "Threads for the Jacobian (an integer in [1, 64]; overrides the config)")
       .Flag("--verbose", &a->verbose, "Let Ceres, glog and CHOLMOD print their messages (silent by default)");

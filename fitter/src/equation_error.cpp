@@ -8,10 +8,9 @@ namespace auv::fitter::internal {
 std::array<double, kNumFitParams> EquationErrorEstimate(const std::vector<IdentLog>& logs,
                                                         const std::array<double, kNumFitParams>& initial,
                                                         const std::array<bool, kNumFitParams>& fixed,
-                                                        double w_minus_b,
                                                         double pitch_munk_sign,
                                                         double interval_s) {
-  enum { m11, m22, m33, m55, m66, Xu, Xuu, Yv, Yvv, Zw, Zww, Mq, Mqq, Nr, Nrr, R };
+  enum { m11, m22, m33, m55, m66, Xu, Xuu, Yv, Yvv, Zw, Zww, Mq, Mqq, Nr, Nrr, R, WB };
   std::vector<Eigen::Matrix<double, 1, kNumFitParams>> rows;
   std::vector<double> rhs;
   for (const IdentLog& log : logs) {
@@ -88,6 +87,7 @@ std::array<double, kNumFitParams> EquationErrorEstimate(const std::vector<IdentL
       row[m33] = I[gWQ];
       row[Xu] = I[gU];
       row[Xuu] = I[gUU];
+      row[WB] = I[gSin];
       rows.push_back(row);
       rhs.push_back(I[gTau1]);
       // sway
@@ -104,8 +104,9 @@ std::array<double, kNumFitParams> EquationErrorEstimate(const std::vector<IdentL
       row[m11] = -I[gUQ];
       row[Zw] = I[gW];
       row[Zww] = I[gWW];
+      row[WB] = -I[gCos];
       rows.push_back(row);
-      rhs.push_back(w_minus_b * I[gCos]);
+      rhs.push_back(0.0);
       // pitch
       row.setZero();
       row[m55] = xb[kQ] - xa[kQ];
@@ -158,7 +159,7 @@ std::array<double, kNumFitParams> EquationErrorEstimate(const std::vector<IdentL
   // bounds, with a margin that keeps the start well inside them: masses and drag positive, m22 and
   // m33 above m11; otherwise keep the initial value
   for (int i = 0; i < kNumFitParams; ++i) {
-    if (i != R && !(out[i] > 1e-3 * initial[i])) out[i] = initial[i];
+    if (i != R && i != WB && !(out[i] > 1e-3 * initial[i])) out[i] = initial[i];
   }
   if (!(out[m22] - out[m11] > 1e-3 * (initial[m22] - initial[m11])) ||
       !(out[m33] - out[m11] > 1e-3 * (initial[m33] - initial[m11]))) {

@@ -19,7 +19,6 @@ namespace auv::fitter::internal {
 std::array<double, kNumFitParams> EquationErrorEstimate(const std::vector<IdentLog>& logs,
                                                         const std::array<double, kNumFitParams>& initial,
                                                         const std::array<bool, kNumFitParams>& fixed,
-                                                        double w_minus_b,
                                                         double pitch_munk_sign,
                                                         double interval_s);
 

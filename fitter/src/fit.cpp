@@ -37,7 +37,6 @@ struct ResidualSettings {
   std::array<double, kNumFitChannels> inv_sigma{};
   FitOptions::Loss loss{FitOptions::Loss::kNone};
   double scale{1.0};  // robust-loss scale (in residual units, i.e. sigmas)
-  double w_minus_b{0.0};
   double pitch_munk_sign{1.0};
 };
 
@@ -61,11 +60,15 @@ DynamicsCoefficients<T> Coefficients(const T* p, const ResidualSettings& s) {
   c.Mqq = p[12];
   c.Nr = p[13];
   c.Nrr = p[14];
-  c.restoring = p[15];
-  c.w_minus_b = T(s.w_minus_b);
+  c.restoring = p[kFitRestoring];
+  c.w_minus_b = p[kFitBuoyancy];
+  c.extended = true;  // with W - B free, the buoyancy's surge component -(W - B) sin(theta) too
   c.pitch_munk_sign = s.pitch_munk_sign;
   return c;
 }
+
+// the lower bound of the bounded block entries: masses, inertias, drag, m22 - m11 and m33 - m11
+constexpr double kBlockLowerBound = 1e-6;
 
 std::array<double, kNumFitParams> ToBlock(const std::array<double, kNumFitParams>& phys) {
   std::array<double, kNumFitParams> b = phys;
@@ -209,6 +212,111 @@ void AccumulateRaw(const std::vector<Window>& windows,
   }
 }
 
+// the model-adequacy figures from the raw residuals of the predicted samples: rms against sigma, and
+// whiteness by autocorrelations pooled over the windows (no lag pair crosses a window boundary)
+ModelAdequacy Adequacy(const std::vector<Window>& windows,
+                       const double* block,
+                       const ResidualSettings& weighted,
+                       double rms_ratio_limit,
+                       std::array<double, kNumFitChannels>* residual_rms) {
+  constexpr int kLags = ModelAdequacy::kLjungBoxLags;
+  ResidualSettings raw = weighted;
+  raw.inv_sigma.fill(1.0);
+  raw.loss = FitOptions::Loss::kNone;
+  // the residuals, window after window, and where each window starts in that sequence
+  std::array<std::vector<double>, kNumFitChannels> e;
+  std::vector<std::size_t> starts;
+  std::vector<double> res;
+  for (const Window& w : windows) {
+    const WindowResidual f(&w.log->x[w.start], &w.log->tau[w.start], w.steps, w.log->dt, &raw);
+    res.resize(static_cast<std::size_t>(f.num_residuals()));
+    f(block, w.state.data(), res.data());
+    starts.push_back(e[0].size());
+    for (int k = 1; k <= w.steps; ++k) {  // sample 0 is the start state itself
+      for (int ch = 0; ch < kNumFitChannels; ++ch)
+        e[ch].push_back(res[static_cast<std::size_t>(k * kNumFitChannels + ch)]);
+    }
+  }
+  starts.push_back(e[0].size());
+  ModelAdequacy out;
+  out.computed = true;
+  const double n = static_cast<double>(e[0].size());
+  for (int ch = 0; ch < kNumFitChannels; ++ch) {
+    double sum = 0, sum_sq = 0;
+    for (double d : e[ch]) {
+      sum += d;
+      sum_sq += d * d;
+    }
+    (*residual_rms)[ch] = std::sqrt(sum_sq / n);
+    out.rms_over_sigma[ch] = (*residual_rms)[ch] * weighted.inv_sigma[ch];
+    const double mean = sum / n;
+    double c0 = 0;
+    for (double d : e[ch]) c0 += (d - mean) * (d - mean);
+    double q = 0;
+    for (int lag = 1; lag <= kLags; ++lag) {
+      double c = 0;
+      for (std::size_t w = 0; w + 1 < starts.size(); ++w) {
+        for (std::size_t t = starts[w]; t + static_cast<std::size_t>(lag) < starts[w + 1]; ++t) {
+          c += (e[ch][t] - mean) * (e[ch][t + static_cast<std::size_t>(lag)] - mean);
+        }
+      }
+      const double r = c0 > 0 ? c / c0 : 0.0;
+      if (lag == 1) out.lag1_autocorrelation[ch] = r;
+      q += r * r / (n - lag);
+    }
+    out.ljung_box_q[ch] = n * (n + 2.0) * q;
+    out.white[ch] = out.ljung_box_q[ch] <= ModelAdequacy::kLjungBoxCritical;
+    // robust spread: 1.4826 x the median absolute deviation from the median
+    std::vector<double> dev = e[ch];
+    const auto mid = dev.begin() + static_cast<std::ptrdiff_t>(dev.size() / 2);
+    std::nth_element(dev.begin(), mid, dev.end());
+    const double median = *mid;
+    for (double& d : dev) d = std::abs(d - median);
+    std::nth_element(dev.begin(), mid, dev.end());
+    out.robust_over_sigma[ch] = 1.4826 * *mid * weighted.inv_sigma[ch];
+    if (!(out.robust_over_sigma[ch] <= out.worst_rms_over_sigma)) {
+      out.worst_rms_over_sigma = out.robust_over_sigma[ch];
+      out.worst_channel = kFitChannelNames[ch];
+    }
+  }
+  out.adequate = out.worst_rms_over_sigma <= rms_ratio_limit;
+  return out;
+}
+
+// what to try next, from the outcome
+std::string Advice(const FitResult& r, const FitOptions& options) {
+  std::string out;
+  if (r.failed) {
+    out +=
+        "the solver failed: check that the log is the vehicle's (units, sample period, input columns), start "
+        "nearer (--initial from a better guess, equation_error_init true) or fix the parameters the log does "
+        "not excite (\"fixed\"). ";
+  } else if (!r.converged) {
+    out += "the solver stopped before converging (" + r.termination + " after " + std::to_string(r.iterations) +
+           " iterations): raise max_iterations (now " + std::to_string(options.max_iterations) +
+           "), start nearer (--initial from a better guess, equation_error_init true), fix the poorly excited or "
+           "at-bound parameters (\"fixed\"), or log a richer manoeuvre. ";
+  }
+  if (r.model.computed && !r.model.adequate) {
+    char ratio[32];
+    std::snprintf(ratio, sizeof(ratio), "%.3g", r.model.worst_rms_over_sigma);
+    out += "model structure inadequate: the residuals' robust spread stays at " + std::string(ratio) + " sigma in " +
+           r.model.worst_channel + " (limit " + FormatNumber(options.inadequate_rms_ratio) +
+           "); the vehicle has dynamics this model leaves out (lift or coupling terms, actuator lag, a current), or "
+           "the configured sigmas understate the sensors' noise. The parameters absorb the missing terms: do not "
+           "trust their values or standard errors. ";
+  }
+  for (const ParameterEstimate& p : r.parameters) {
+    if (p.at_bound) {
+      out += p.name +
+             " ended at its bound: the data push it past physical values (a sign of missing terms) or do not "
+             "excite it; fix it from another source. ";
+    }
+  }
+  if (!out.empty()) out.pop_back();
+  return out;
+}
+
 // covariance (J^T J)^+ of the model block from every window's Jacobian, the window start states
 // eliminated by the Schur complement when they are free; parameters with a component along a null
 // direction get an infinite variance and are listed in `unidentifiable`
@@ -330,7 +438,6 @@ ResidualSettings SettingsOf(const VehicleParams& initial, const FitOptions& opti
                         1.0 / options.rate_sigma};
   settings.loss = options.loss;
   settings.scale = options.loss_scale;
-  settings.w_minus_b = initial.W - initial.B;
   settings.pitch_munk_sign = CoefficientsOf(initial).pitch_munk_sign;
   return settings;
 }
@@ -354,10 +461,10 @@ int BuildProblem(std::vector<Window>* windows,
     if (anchor == FitOptions::Anchor::kLog) problem->SetParameterBlockConstant(w.state.data());
   }
   // masses, inertias and drag positive; m22 - m11, m33 - m11 positive; restoring free
-  for (int i = 0; i < kNumFitParams - 1; ++i) {
+  for (int i = 0; i < kFitRestoring; ++i) {
     if (fixed[i]) continue;
-    (*block)[i] = std::max((*block)[i], 2e-6);
-    problem->SetParameterLowerBound(block->data(), i, 1e-6);
+    (*block)[i] = std::max((*block)[i], 2.0 * kBlockLowerBound);
+    problem->SetParameterLowerBound(block->data(), i, kBlockLowerBound);
   }
   std::vector<int> fixed_idx;
   for (int i = 0; i < kNumFitParams; ++i) {
@@ -473,6 +580,7 @@ void ParameterTable(const std::array<double, kNumFitParams>& init_phys,
                     const std::array<double, kNumFitParams>& est,
                     const std::array<bool, kNumFitParams>& fixed,
                     const Eigen::Matrix<double, kNumFitParams, kNumFitParams>& cov,
+                    const double* block,
                     const FitOptions& options,
                     FitResult* out) {
   out->correlation = Eigen::MatrixXd::Constant(kNumFitParams, kNumFitParams, NAN);
@@ -489,8 +597,10 @@ void ParameterTable(const std::array<double, kNumFitParams>& init_phys,
       pe.std_error = out->covariance_ok ? std::sqrt(std::max(0.0, cov(i, i))) : NAN;  // inf: not identifiable
     }
     pe.relative_std_error = pe.std_error / std::abs(pe.estimate);
-    pe.well_determined =
-        !pe.fixed && std::isfinite(pe.relative_std_error) && pe.relative_std_error <= options.well_determined_rel_std;
+    // the lower bound of the block entries (BuildProblem), with a margin for the solver's last step
+    pe.at_bound = !pe.fixed && i < kFitRestoring && block[i] <= 1.5 * kBlockLowerBound;
+    pe.well_determined = !pe.fixed && !pe.at_bound && std::isfinite(pe.relative_std_error) &&
+                         pe.relative_std_error <= options.well_determined_rel_std;
     out->parameters.push_back(pe);
     for (int j = 0; j < kNumFitParams; ++j) {
       if (out->covariance_ok && !fixed[i] && !fixed[j] && std::isfinite(cov(i, i)) && std::isfinite(cov(j, j))) {
@@ -550,8 +660,7 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
   const std::array<double, kNumFitParams> init_phys = FitVector(initial);
   const std::array<double, kNumFitParams> ee_phys =
       options.equation_error_init
-          ? internal::EquationErrorEstimate(
-                logs, init_phys, fixed, settings.w_minus_b, settings.pitch_munk_sign, options.window_s)
+          ? internal::EquationErrorEstimate(logs, init_phys, fixed, settings.pitch_munk_sign, options.window_s)
           : init_phys;
   std::array<double, kNumFitParams> block = ToBlock(ee_phys);
   ceres::Problem problem;
@@ -577,7 +686,11 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
   out.failed = summary.termination_type == ceres::FAILURE || !std::isfinite(summary.final_cost);
   const std::array<double, kNumFitParams> est = FromBlock(block.data());
   out.vehicle = FromFitVector(est, initial);
-  if (out.failed) return FailedFit(init_phys, ee_phys, est, fixed, std::move(out));
+  if (out.failed) {
+    out = FailedFit(init_phys, ee_phys, est, fixed, std::move(out));
+    out.advice = Advice(out, options);
+    return out;
+  }
 
   // standard errors: the block covariance scaled by the residual variance
   const auto c0 = std::chrono::steady_clock::now();
@@ -590,13 +703,10 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
     return BlockCovariance(windows, costs, fixed, options, block.data(), &problem, &out);
   }();
   out.covariance_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
-  ParameterTable(init_phys, ee_phys, est, fixed, PhysicalCovariance(cov_block, out.sigma_scale), options, &out);
-
-  std::array<double, kNumFitChannels> sum_sq{};
-  long count = 0;
-  AccumulateRaw(windows, block.data(), settings, &sum_sq, &count);
-  for (int ch = 0; ch < kNumFitChannels; ++ch)
-    out.residual_rms[ch] = std::sqrt(sum_sq[ch] / static_cast<double>(count));
+  ParameterTable(
+      init_phys, ee_phys, est, fixed, PhysicalCovariance(cov_block, out.sigma_scale), block.data(), options, &out);
+  out.model = Adequacy(windows, block.data(), settings, options.inadequate_rms_ratio, &out.residual_rms);
+  out.advice = Advice(out, options);
   return out;
 }
 
@@ -621,7 +731,6 @@ PredictionError PredictLog(const IdentLog& log, const VehicleParams& vehicle, do
   for (int ch = 0; ch < kNumFitChannels; ++ch) out.open_loop_rms[ch] = std::sqrt(sum_sq[ch] / n);
   // re-anchored windows
   ResidualSettings s;
-  s.w_minus_b = vehicle.W - vehicle.B;
   s.pitch_munk_sign = CoefficientsOf(vehicle).pitch_munk_sign;
   const std::vector<IdentLog> one = {log};
   const std::vector<Window> windows = MakeWindows(one, window_s);

@@ -20,28 +20,37 @@ std::array<double, kNumFitParams> FitVector(const VehicleParams& p) {
           p.Mqq,
           p.Nr,
           p.Nrr,
-          p.restoring()};
+          p.restoring(),
+          p.W - p.B};
+}
+
+VehicleParams ScaledStart(const VehicleParams& known, double factor) {
+  VehicleParams p = known.Scaled(factor);
+  p.W = known.W;
+  p.B = known.B;
+  return p;
 }
 
 VehicleParams FromFitVector(const std::array<double, kNumFitParams>& v, const VehicleParams& base) {
   VehicleParams p = base;
-  double* f[kNumFitParams - 1] = {&p.m11,
-                                  &p.m22,
-                                  &p.m33,
-                                  &p.m55,
-                                  &p.m66,
-                                  &p.Xu,
-                                  &p.Xuu,
-                                  &p.Yv,
-                                  &p.Yvv,
-                                  &p.Zw,
-                                  &p.Zww,
-                                  &p.Mq,
-                                  &p.Mqq,
-                                  &p.Nr,
-                                  &p.Nrr};
-  for (int i = 0; i < kNumFitParams - 1; ++i) *f[i] = v[i];
-  p.zG = (v[kNumFitParams - 1] + base.zB * base.B) / base.W;
+  double* f[kFitRestoring] = {&p.m11,
+                              &p.m22,
+                              &p.m33,
+                              &p.m55,
+                              &p.m66,
+                              &p.Xu,
+                              &p.Xuu,
+                              &p.Yv,
+                              &p.Yvv,
+                              &p.Zw,
+                              &p.Zww,
+                              &p.Mq,
+                              &p.Mqq,
+                              &p.Nr,
+                              &p.Nrr};
+  for (int i = 0; i < kFitRestoring; ++i) *f[i] = v[i];
+  p.B = base.W - v[kFitBuoyancy];
+  p.zG = (v[kFitRestoring] + base.zB * p.B) / base.W;
   return p;
 }
 

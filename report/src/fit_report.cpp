@@ -25,6 +25,7 @@ Json ChannelObject(const std::array<double, kNumFitChannels>& v) {
 const char* Verdict(const fitter::ParameterEstimate& p) {
   if (p.fixed) return "fixed";
   if (!p.estimated) return "not estimated";
+  if (p.at_bound) return "at bound";
   return p.well_determined ? "well determined" : "poorly excited";
 }
 
@@ -38,6 +39,7 @@ Json ParametersJson(const FitResult& res) {
                               {"std_error", Json(p.std_error)},
                               {"relative_std_error", Json(p.relative_std_error)},
                               {"verdict", Json(Verdict(p))},
+                              {"at_bound", Json(p.at_bound)},
                               {"fixed", Json(p.fixed)}}));
   }
   return params;
@@ -60,6 +62,37 @@ Json CorrelationsJson(const FitResult& res, double strong_limit) {
   return Json::Object({{"names", Json(kFitParamNames)}, {"matrix", matrix}, {"strong_pairs", strong}});
 }
 
+const char* ModelVerdict(const fitter::ModelAdequacy& m) {
+  if (!m.computed) return "not judged";
+  return m.adequate ? "adequate" : "model structure inadequate";
+}
+
+Json ModelJson(const FitResult& res, double limit) {
+  const fitter::ModelAdequacy& m = res.model;
+  Json white = Json::Object();
+  for (int ch = 0; ch < kNumFitChannels; ++ch) white[kFitChannelNames[ch]] = m.computed ? Json(m.white[ch]) : Json();
+  auto channels = [&](const std::array<double, kNumFitChannels>& v) {
+    return m.computed ? ChannelObject(v)
+                      : ChannelObject(std::array<double, kNumFitChannels>{NAN, NAN, NAN, NAN, NAN, NAN, NAN});
+  };
+  return Json::Object(
+      {{"verdict", Json(ModelVerdict(m))},
+       {"rule",
+        Json("\"model structure inadequate\" when the residuals' robust spread (1.4826 x median absolute "
+             "deviation) over the configured sigma exceeds inadequate_rms_ratio in any channel")},
+       {"inadequate_rms_ratio", Json(limit)},
+       {"worst_rms_over_sigma", m.computed ? Json(m.worst_rms_over_sigma) : Json()},
+       {"worst_channel", Json(m.worst_channel)},
+       {"residual_rms_over_sigma", channels(m.rms_over_sigma)},
+       {"residual_robust_spread_over_sigma", channels(m.robust_over_sigma)},
+       {"lag1_autocorrelation", channels(m.lag1_autocorrelation)},
+       {"ljung_box",
+        Json::Object({{"lags", Json(fitter::ModelAdequacy::kLjungBoxLags)},
+                      {"critical_99", Json(fitter::ModelAdequacy::kLjungBoxCritical)},
+                      {"q", channels(m.ljung_box_q)},
+                      {"white", white}})}});
+}
+
 }  // namespace
 
 Json FitReportJson(const FitResult& res, const FitReportInputs& in) {
@@ -78,6 +111,8 @@ Json FitReportJson(const FitResult& res, const FitReportInputs& in) {
                                   {"sigma_scale", Json(res.sigma_scale)},
                                   {"time_s", Json(res.covariance_time_s)}});
   j["residual_rms"] = ChannelObject(res.residual_rms);
+  j["model"] = ModelJson(res, in.options.inadequate_rms_ratio);
+  j["advice"] = Json(res.advice);
   j["residual_units"] = Json::Object({{"theta", Json("rad")},
                                       {"psi", Json("rad")},
                                       {"u", Json("m/s")},
@@ -142,6 +177,24 @@ std::string FitSummaryText(const FitResult& res, const FitReportInputs& in) {
     out += line;
   }
   out += "\n";
+  if (res.model.computed) {
+    std::snprintf(line,
+                  sizeof(line),
+                  "model: %s (worst residual spread %.3g sigma in %s; limit %.3g); residuals white (Ljung-Box Q(%d) <= "
+                  "%.2f):",
+                  ModelVerdict(res.model),
+                  res.model.worst_rms_over_sigma,
+                  res.model.worst_channel.c_str(),
+                  in.options.inadequate_rms_ratio,
+                  fitter::ModelAdequacy::kLjungBoxLags,
+                  fitter::ModelAdequacy::kLjungBoxCritical);
+    out += line;
+    for (int ch = 0; ch < kNumFitChannels; ++ch) {
+      out += std::string(" ") + kFitChannelNames[ch] + (res.model.white[ch] ? " yes" : " no");
+    }
+    out += "\n";
+  }
+  if (!res.advice.empty()) out += "advice: " + res.advice + "\n";
   if (in.validation) {
     out += "validation (" + in.validation_log + ") open-loop prediction rms:";
     for (int ch = 0; ch < kNumFitChannels; ++ch) {

@@ -26,7 +26,13 @@ TEST(FitCliTest, ExciteThenFitWritesAVehicleAndAStampedReport) {
   const auto j = nlohmann::json::parse(Slurp(rep));
   EXPECT_EQ(j["report"], "fit");
   EXPECT_TRUE(j.contains("config_hash"));
-  ASSERT_EQ(j["parameters"].size(), 16u);
+  ASSERT_EQ(j["parameters"].size(), 17u);
+  EXPECT_EQ(j["parameters"][16]["name"], "w_minus_b");
+  // no --initial: the paper vehicle is the start, and stderr says so
+  EXPECT_NE(r.out.find("no --initial given"), std::string::npos) << r.out;
+  // the model is judged: a noise-free log of the model's own structure
+  EXPECT_EQ(j["model"]["verdict"], "adequate");
+  EXPECT_EQ(j["advice"], "");
   EXPECT_EQ(j["parameters"][0]["name"], "m11");
   EXPECT_TRUE(j["parameters"][0].contains("verdict"));
   for (const char* ch : {"theta", "psi", "u", "v", "w", "q", "r"}) {

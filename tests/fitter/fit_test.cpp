@@ -16,8 +16,10 @@ using testing::RealisticNoise;
 using testing::ShortManoeuvre;
 using testing::SyntheticLog;
 
-double RelativeError(const ParameterEstimate& p, double truth) {
-  return std::abs(p.estimate - truth) / std::abs(truth);
+// relative to the true value; the buoyancy offset W - B (zero on a trimmed vehicle) relative to the weight
+double RelativeError(const ParameterEstimate& p, double truth, const VehicleParams& vehicle = VehicleParams{}) {
+  const double scale = p.name == "w_minus_b" ? vehicle.W : std::abs(truth);
+  return std::abs(p.estimate - truth) / scale;
 }
 
 TEST(FitTest, RecoversEveryParameterFromANoiseFreeLogWithin1Percent) {
@@ -29,7 +31,7 @@ TEST(FitTest, RecoversEveryParameterFromANoiseFreeLogWithin1Percent) {
   ASSERT_TRUE(r.converged) << r.solver_brief;
   for (int i = 0; i < kNumFitParams; ++i) {
     EXPECT_LT(RelativeError(r.parameters[i], truth[i]), 1e-6) << r.parameters[i].name;
-    EXPECT_NEAR(r.parameters[i].initial, 1.2 * truth[i], 1e-9 * truth[i]);
+    EXPECT_NEAR(r.parameters[i].initial, 1.2 * truth[i], 1e-9 * std::abs(truth[i]));
   }
   EXPECT_NEAR(r.vehicle.restoring(), VehicleParams{}.restoring(), 1e-6);
   for (int ch = 0; ch < kNumFitChannels; ++ch) EXPECT_LT(r.residual_rms[ch], 1e-9) << kFitChannelNames[ch];
@@ -43,7 +45,9 @@ TEST(FitTest, EquationErrorPassLandsNearTheTruthOnCleanData) {
   const auto truth = FitVector(VehicleParams{});
   // the integral regression is exact up to the trapezoid rule: a few per cent at most
   for (int i = 0; i < kNumFitParams; ++i) {
-    EXPECT_LT(std::abs(r.parameters[i].equation_error - truth[i]) / truth[i], 0.05) << r.parameters[i].name;
+    ParameterEstimate ee = r.parameters[i];
+    ee.estimate = ee.equation_error;
+    EXPECT_LT(RelativeError(ee, truth[i]), 0.05) << r.parameters[i].name;
   }
 }
 
@@ -209,6 +213,115 @@ TEST(FitTest, ReAnchoredWindowsAndSeveralLogsAlsoRecoverTheModel) {
   EXPECT_EQ(r.windows, 24);  // 12 windows of 1 s per 12 s log
   for (int i = 0; i < kNumFitParams; ++i)
     EXPECT_LT(RelativeError(r.parameters[i], truth[i]), 1e-6) << r.parameters[i].name;
+}
+
+// a vehicle 2 % heavier than its buoyancy, with its centre of gravity moved: the fit starts from
+// its masses and drag at 1.2x and W, B, z_G, z_B of a trimmed vehicle, and estimates both the
+// restoring coefficient and W - B
+TEST(FitTest, RecoversAVehicleHeavierThanItsBuoyancyWithin1PercentFrom1Point2Start) {
+  VehicleParams heavy;
+  heavy.B = 0.98 * heavy.W;
+  heavy.zG = 0.03;
+  const IdentLog log = SyntheticLog(ShortManoeuvre(30.0), SensorNoise{}, "heavy", heavy);
+  const FitResult r = FitVehicle({log}, ScaledStart(VehicleParams{}, 1.2), FitOptions{});
+  ASSERT_TRUE(r.converged) << r.solver_brief;
+  const auto truth = FitVector(heavy);
+  for (int i = 0; i < kNumFitParams; ++i)
+    EXPECT_LT(RelativeError(r.parameters[i], truth[i], heavy), 0.01) << r.parameters[i].name;
+  EXPECT_NEAR(r.vehicle.B, heavy.B, 0.01 * heavy.W);
+  EXPECT_NEAR(r.vehicle.restoring(), heavy.restoring(), 0.01 * std::abs(heavy.restoring()));
+  EXPECT_TRUE(r.model.adequate);
+}
+
+// holding W - B at the trimmed vehicle's 0 (the old fit) on a heavy vehicle's log leaves residuals well
+// above the noise (the verdict says so); with the offset free, the same log is explained
+TEST(FitTest, HoldingAWrongBuoyancyOffsetLeavesResidualsAboveTheNoise) {
+  VehicleParams heavy;
+  heavy.B = 0.98 * heavy.W;
+  const IdentLog log = SyntheticLog(ShortManoeuvre(30.0), RealisticNoise(4, 0.0), "heavy", heavy);
+  FitOptions held;
+  held.fixed = {"w_minus_b"};
+  const FitResult r = FitVehicle({log}, ScaledStart(VehicleParams{}, 1.2), held);
+  EXPECT_FALSE(r.model.adequate) << "worst " << r.model.worst_rms_over_sigma << " in " << r.model.worst_channel;
+  EXPECT_NE(r.advice.find("model structure inadequate"), std::string::npos) << r.advice;
+  const FitResult free = FitVehicle({log}, ScaledStart(VehicleParams{}, 1.2), FitOptions{});
+  EXPECT_TRUE(free.model.adequate) << "worst " << free.model.worst_rms_over_sigma << " in " << free.model.worst_channel;
+}
+
+// The scaled start moves the hydrodynamic coefficients only: W, B, z_G and z_B are weighed and
+// measured, not guessed
+TEST(FitTest, TheScaledStartKeepsWeightBuoyancyAndCentres) {
+  VehicleParams v;
+  v.B = v.W - 25.0;
+  v.zG = 0.02;
+  const VehicleParams s = ScaledStart(v, 1.3);
+  EXPECT_EQ(s.W, v.W);
+  EXPECT_EQ(s.B, v.B);
+  EXPECT_EQ(s.zG, v.zG);
+  EXPECT_EQ(s.zB, v.zB);
+  EXPECT_DOUBLE_EQ(s.m11, 1.3 * v.m11);
+  EXPECT_DOUBLE_EQ(s.Nrr, 1.3 * v.Nrr);
+}
+
+// A log from a vehicle with body-lift and cross-damping terms the fit's model leaves out, with the
+// noise the fit is told: the residuals stay well above that noise and the verdict says so; the same
+// manoeuvre on the vehicle the model can write down, with the same noise, is judged adequate and
+// its residuals are white
+TEST(FitTest, FlagsModelStructureInadequateOnlyWhenTheLogHasTermsTheFitLeavesOut) {
+  VehicleParams lifted;
+  lifted.Yuv = -60.0;
+  lifted.Zuw = -60.0;
+  lifted.Muw = 60.0;
+  lifted.Nuv = -60.0;
+  lifted.Yr = 60.0;
+  lifted.Nv = 80.0;
+  lifted.Zq = -60.0;
+  lifted.Mw = -80.0;
+  const SensorNoise noise = RealisticNoise(6, 0.0);
+  const FitResult bad = FitVehicle(
+      {SyntheticLog(ShortManoeuvre(30.0), noise, "lifted", lifted)}, ScaledStart(VehicleParams{}, 1.2), FitOptions{});
+  ASSERT_FALSE(bad.failed);
+  EXPECT_FALSE(bad.model.adequate) << "worst " << bad.model.worst_rms_over_sigma << " in " << bad.model.worst_channel;
+  EXPECT_GT(bad.model.worst_rms_over_sigma, FitOptions{}.inadequate_rms_ratio);
+  EXPECT_NE(bad.advice.find("model structure inadequate"), std::string::npos);
+
+  const FitResult good =
+      FitVehicle({SyntheticLog(ShortManoeuvre(30.0), noise, "plain")}, ScaledStart(VehicleParams{}, 1.2), FitOptions{});
+  ASSERT_TRUE(good.converged) << good.solver_brief;
+  EXPECT_TRUE(good.model.adequate) << "worst " << good.model.worst_rms_over_sigma << " in " << good.model.worst_channel;
+  EXPECT_TRUE(good.advice.empty()) << good.advice;
+  for (int ch = 0; ch < kNumFitChannels; ++ch) {
+    // white noise at the configured sigma: rms / sigma near 1, lag-1 autocorrelation near 0
+    EXPECT_NEAR(good.model.rms_over_sigma[ch], 1.0, 0.15) << kFitChannelNames[ch];
+    EXPECT_NEAR(good.model.robust_over_sigma[ch], 1.0, 0.15) << kFitChannelNames[ch];
+    EXPECT_LT(std::abs(good.model.lag1_autocorrelation[ch]), 0.1) << kFitChannelNames[ch];
+  }
+}
+
+// 1 % of cells at 20 sigma raise the raw rms above twice the noise, not the robust spread the
+// verdict reads: outliers are a sensor's, not the model's, fault
+TEST(FitTest, OutliersDoNotMakeAMatchingModelLookInadequate) {
+  const FitResult r = FitVehicle({SyntheticLog(ShortManoeuvre(30.0), RealisticNoise(6, 0.01), "outliers")},
+                                 ScaledStart(VehicleParams{}, 1.2),
+                                 FitOptions{});
+  ASSERT_TRUE(r.converged) << r.solver_brief;
+  EXPECT_TRUE(r.model.adequate) << "worst " << r.model.worst_rms_over_sigma << " in " << r.model.worst_channel;
+  double worst_raw = 0;
+  for (double v : r.model.rms_over_sigma) worst_raw = std::max(worst_raw, v);
+  EXPECT_GT(worst_raw, FitOptions{}.inadequate_rms_ratio);
+}
+
+// A parameter the data push below zero ends on its bound and is said to be there, never "well determined"
+TEST(FitTest, AParameterPinnedAtItsBoundIsMarkedAtBound) {
+  VehicleParams no_drag;
+  no_drag.Xuu = 0.0;  // the log's vehicle has no quadratic surge drag; the fit's bound is 1e-6
+  const IdentLog log = SyntheticLog(ShortManoeuvre(30.0), SensorNoise{}, "no_drag", no_drag);
+  const FitResult r = FitVehicle({log}, ScaledStart(VehicleParams{}, 1.2), FitOptions{});
+  const ParameterEstimate& xuu = r.parameters[6];
+  ASSERT_EQ(xuu.name, "Xuu");
+  EXPECT_TRUE(xuu.at_bound) << xuu.estimate;
+  EXPECT_FALSE(xuu.well_determined);
+  EXPECT_NE(r.advice.find("Xuu ended at its bound"), std::string::npos) << r.advice;
 }
 
 TEST(FitTest, ALogShorterThanOneWindowIsRejected) {

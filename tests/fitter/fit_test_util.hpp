@@ -21,8 +21,12 @@ inline ExcitationParams ShortManoeuvre(double duration) {
 /// The log of `manoeuvre` on the table1 plant (paper vehicle, no current), with `noise` applied,
 /// sampled at 50 Hz (half the scenario's rate, to keep the sanitizer build of the suite fast; the
 /// fitter integrates at the log step, as the simulator did, so recovery stays exact).
-inline IdentLog SyntheticLog(const ExcitationParams& manoeuvre, const SensorNoise& noise, const std::string& name) {
+inline IdentLog SyntheticLog(const ExcitationParams& manoeuvre,
+                             const SensorNoise& noise,
+                             const std::string& name,
+                             const VehicleParams& vehicle = VehicleParams{}) {
   Scenario sc = LoadScenario("table1");
+  sc.vehicle = vehicle;
   sc.sim.control_period = 0.02;
   Log log;
   RunExcitation(sc, manoeuvre, &log);

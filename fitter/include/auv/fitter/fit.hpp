@@ -23,19 +23,45 @@ struct ParameterEstimate {
   double std_error{0};           // standard error (NaN when not computable; 0 when fixed)
   double relative_std_error{0};  // std_error / |estimate|
   bool fixed{false};
-  bool well_determined{false};  // free and relative_std_error <= well_determined_rel_std
+  bool at_bound{false};         // free and ended on its lower bound (a mass or drag at zero, m22 or m33 at m11)
+  bool well_determined{false};  // free, not at a bound, and relative_std_error <= well_determined_rel_std
   bool estimated{true};         // false when the fit failed (the verdict is then "not estimated")
+};
+
+/// Whether the model explains the logs, judged from the fit's raw residuals (predicted samples of
+/// every window): their RMS against the configured noise sigma of each channel, and their
+/// whiteness (lag-1 autocorrelation and the Ljung-Box statistic over kLjungBoxLags lags, pooled
+/// over the windows without crossing a window's boundary). A model with the vehicle's structure
+/// leaves residuals at the noise level; residuals "well above" it mean terms are missing, whatever
+/// the parameters' standard errors say. The verdict uses the robust spread (1.4826 x the median
+/// absolute deviation, which is sigma for Gaussian noise and ignores a few outliers) over sigma:
+/// above FitOptions::inadequate_rms_ratio in any channel, the model is inadequate.
+struct ModelAdequacy {
+  static constexpr int kLjungBoxLags = 10;
+  static constexpr double kLjungBoxCritical = 23.209;       // chi^2 with 10 degrees of freedom, 99th percentile
+  std::array<double, kNumFitChannels> rms_over_sigma{};     // raw rms / sigma (outliers included)
+  std::array<double, kNumFitChannels> robust_over_sigma{};  // 1.4826 MAD / sigma: the verdict's figure
+  std::array<double, kNumFitChannels> lag1_autocorrelation{};
+  std::array<double, kNumFitChannels> ljung_box_q{};
+  std::array<bool, kNumFitChannels> white{};  // ljung_box_q <= kLjungBoxCritical
+  double worst_rms_over_sigma{0};             // the largest robust_over_sigma
+  std::string worst_channel;
+  bool adequate{false};  // worst_rms_over_sigma <= the limit
+  bool computed{false};  // false when the fit failed
 };
 
 /// Outcome of a fit, as data (a fit that did not converge is reported, not thrown).
 struct FitResult {
   VehicleParams vehicle;                      // the fitted vehicle
   std::vector<ParameterEstimate> parameters;  // kFitParamNames order
-  Eigen::MatrixXd correlation;                // 16 x 16 (NaN rows and columns for fixed parameters)
+  Eigen::MatrixXd correlation;                // kNumFitParams square (NaN rows and columns for fixed parameters)
   bool covariance_ok{false};
   std::string covariance_message;  // why the covariance is missing, if it is
   double sigma_scale{0};           // sqrt(2 cost / (residuals - free parameters)), scales the covariance
   std::array<double, kNumFitChannels> residual_rms{};  // per channel, raw units (rad, m/s, rad/s)
+  ModelAdequacy model;
+  /// What to try when the fit did not converge, failed, or its model is inadequate (empty otherwise).
+  std::string advice;
   int windows{0};
   long residuals{0};
   int free_parameters{0};  // model parameters fitted
@@ -53,7 +79,8 @@ struct FitResult {
 };
 
 /// Fits the free parameters of `initial` to the logs (all with the same sample period).
-/// Fixed parameters keep the initial values; W, B, z_B and the pitch-Munk option are never fitted.
+/// Fixed parameters keep the initial values. W and z_B are never fitted (the fitted restoring
+/// coefficient and buoyancy offset are realised through B and z_G); neither is the pitch-Munk option.
 /// Throws ConfigError for unusable options (e.g. m22 fixed while m11 is fitted) or logs too short
 /// for one window.
 FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& initial, const FitOptions& options);

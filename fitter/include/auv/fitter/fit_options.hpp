@@ -11,11 +11,31 @@
 
 namespace auv::fitter {
 
-/// The 16 identifiable parameters of SPEC 1.3, in this order. `restoring` is z_G W - z_B B (N m);
-/// W - B is held at the initial vehicle's value (it is not separable from a heave-velocity bias).
-constexpr int kNumFitParams = 16;
-constexpr std::array<const char*, kNumFitParams> kFitParamNames{
-    "m11", "m22", "m33", "m55", "m66", "Xu", "Xuu", "Yv", "Yvv", "Zw", "Zww", "Mq", "Mqq", "Nr", "Nrr", "restoring"};
+/// The 17 identifiable parameters of SPEC 1.3, in this order. `restoring` is z_G W - z_B B (N m),
+/// `w_minus_b` the buoyancy offset W - B (N): the heave force (W - B) cos(theta) and its surge
+/// component -(W - B) sin(theta). A bias of the heave-velocity sensor is indistinguishable from
+/// it; hold it with "fixed": ["w_minus_b"] when the vehicle is known to be trimmed.
+constexpr int kNumFitParams = 17;
+constexpr std::array<const char*, kNumFitParams> kFitParamNames{"m11",
+                                                                "m22",
+                                                                "m33",
+                                                                "m55",
+                                                                "m66",
+                                                                "Xu",
+                                                                "Xuu",
+                                                                "Yv",
+                                                                "Yvv",
+                                                                "Zw",
+                                                                "Zww",
+                                                                "Mq",
+                                                                "Mqq",
+                                                                "Nr",
+                                                                "Nrr",
+                                                                "restoring",
+                                                                "w_minus_b"};
+/// Indices of the two unbounded parameters.
+constexpr int kFitRestoring = 15;
+constexpr int kFitBuoyancy = 16;
 
 /// The state channels the fit compares (state indices 3..9): attitude and water-relative
 /// velocities. Positions are not fitted: their kinematics add no parameter but the current.
@@ -24,9 +44,14 @@ constexpr std::array<const char*, kNumFitChannels> kFitChannelNames{"theta", "ps
 
 /// The parameters of a vehicle as the fitter's vector (kFitParamNames order).
 std::array<double, kNumFitParams> FitVector(const VehicleParams& p);
-/// `base` with the fitted values written back; the restoring coefficient is realised by changing
-/// z_G (z_G = (restoring + z_B B) / W), so W, B and z_B stay those of `base`.
+/// `base` with the fitted values written back: the buoyancy offset as B = W - w_minus_b (the weight
+/// W of `base` is kept: it is the vehicle's mass, weighed), then the restoring coefficient by z_G
+/// (z_G = (restoring + z_B B) / W), so W and z_B stay those of `base`.
 VehicleParams FromFitVector(const std::array<double, kNumFitParams>& v, const VehicleParams& base);
+
+/// The start of a fit from a known vehicle: its masses, inertias and drag scaled by `factor`, its
+/// W, B, z_G and z_B as given (weighed and measured quantities, not guesses to perturb).
+VehicleParams ScaledStart(const VehicleParams& known, double factor);
 
 /// Output-error fit by multiple shooting: the logs are cut into windows of `window_s`; in each
 /// window the model is integrated by RK4 at the log step from a start state with the logged inputs
@@ -61,7 +86,9 @@ struct FitOptions {
   double well_determined_rel_std{
       0.02};                        // -, relative standard error at or below which a parameter is "well determined"
   double strong_correlation{0.95};  // -, |correlation| from which a pair is listed as strongly correlated
-  std::vector<std::string> fixed;   // parameters held at the initial vehicle's values (kFitParamNames)
+  double inadequate_rms_ratio{
+      2.0};  // -, residual robust spread / sigma above which (any channel) the model is inadequate
+  std::vector<std::string> fixed;  // parameters held at the initial vehicle's values (kFitParamNames)
 
   /// Throws ConfigError for a broken rule or an unknown / unsupported fixed parameter.
   void Validate() const;
@@ -98,6 +125,12 @@ struct FitOptions {
             Open(0.0, 1.0),
             "-",
             "|correlation| from which a pair is reported as strongly correlated");
+    v.Field("inadequate_rms_ratio",
+            &inadequate_rms_ratio,
+            Positive(),
+            "-",
+            "residuals' robust spread (1.4826 x median absolute deviation) over the channel's sigma above which, in "
+            "any channel, the verdict is \"model structure inadequate\" (the sigmas must be the sensors' noise)");
     v.Texts("fixed",
             &fixed,
             "parameters held at the initial vehicle's values (names of kFitParamNames: m11 ... restoring)");
