@@ -191,6 +191,21 @@ void BM_RecordedInputsRollout(benchmark::State& state, const std::string& scenar
 }
 BENCHMARK_CAPTURE(BM_RecordedInputsRollout, table2, std::string("table2"))->Unit(benchmark::kMillisecond);
 
+// the REMUS 100 preset's helix (configs/scenarios/remus_helix.json): the extended model (lift,
+// coupling, W != B), the thruster and fins in the plant and the noisy, delayed sensors in the loop,
+// with the controller's rescaled gains (configs/gains/remus/). Items are control steps, so items per
+// second compare with BM_FullRollout/NAME/table2's (the paper vehicle, perfect actuators and sensors).
+void BM_RemusRollout(benchmark::State& state, const std::string& name) {
+  const std::string root = AUV_SOURCE_DIR;
+  const Scenario sc = LoadScenario(root + "/configs/scenarios/remus_helix.json");
+  ControllerInstance ci = MakeController(name, root + "/configs/gains/remus/" + name + ".rescaled.json", sc);
+  for (auto _ : state) {
+    const RolloutResult r = Simulate(sc, ci.controller.get(), SimOptions{});
+    benchmark::DoNotOptimize(r.metrics.E_2);
+  }
+  state.SetItemsProcessed(state.iterations() * std::lround(sc.sim.duration / sc.sim.control_period));
+}
+
 const bool kRegistered = [] {
   for (const std::string& name : ControllerNames()) {  // every controller of the registry
     benchmark::RegisterBenchmark(("BM_ControllerStep/" + name).c_str(), BM_ControllerStep, name);
@@ -199,6 +214,8 @@ const bool kRegistered = [] {
           ("BM_FullRollout/" + name + "/" + scenario).c_str(), BM_FullRollout, name, std::string(scenario))
           ->Unit(benchmark::kMillisecond);
     }
+    benchmark::RegisterBenchmark(("BM_FullRollout/" + name + "/remus_helix").c_str(), BM_RemusRollout, name)
+        ->Unit(benchmark::kMillisecond);
   }
   return true;
 }();

@@ -31,7 +31,7 @@ int Rescale(const RescaleArgs& a) {
   const std::unique_ptr<Gains> gains = LoadGains(type, a.gains, &source);
   const VehicleParams from = LoadVehicle(a.from);
   const Scenario to = LoadScenario(a.to);
-  const GainScale scale = GainScale::Between(from, to.vehicle, to.actuators, to.trajectory.speed);
+  const GainScale scale = GainScale::Between(from, to.vehicle, to.actuators, to.trajectory.speed, &to.sensors);
   const std::unique_ptr<Gains> moved = type.rescale(*gains, scale);
   moved->Validate();
   io::Json j = GainsJson(type, *moved);
@@ -53,6 +53,16 @@ int Rescale(const RescaleArgs& a) {
                   scale.tau23_max,
                   to.trajectory.speed);
     description += clip;
+  }
+  if (scale.position_noise > 0.0 || scale.velocity_noise > 0.0) {
+    char floor[200];
+    std::snprintf(floor,
+                  sizeof(floor),
+                  "; envelope floors on y_1 no narrower than 3 (k1 sigma_p + sigma_v), sigma_p = %.4g m, sigma_v = "
+                  "%.4g m/s (the sensors')",
+                  scale.position_noise,
+                  scale.velocity_noise);
+    description += floor;
   }
   j["description"] = io::Json(description + ".");
   io::WriteOutput(a.out, j.Dump(2) + "\n");

@@ -4,13 +4,15 @@
 #include <cmath>
 
 #include "auv/angles.hpp"
+#include "auv/sensors.hpp"
 
 namespace auv {
 
 GainScale GainScale::Between(const VehicleParams& from,
                              const VehicleParams& to,
                              const ActuatorParams& actuators,
-                             double speed) {
+                             double speed,
+                             const SensorParams* sensors) {
   from.Validate();
   to.Validate();
   GainScale s;
@@ -27,6 +29,10 @@ GainScale GainScale::Between(const VehicleParams& from,
     s.pitch_moment_max = std::abs(actuators.fin_pitch_moment) * q;
     s.yaw_moment_max = std::abs(actuators.fin_yaw_moment) * q;
     s.tau23_max = std::min(s.pitch_moment_max, s.yaw_moment_max);
+  }
+  if (sensors != nullptr && sensors->enabled) {
+    s.position_noise = sensors->position.sigma;
+    s.velocity_noise = sensors->velocity.sigma;
   }
   return s;
 }

@@ -37,6 +37,11 @@ void PrescribedPerformanceLoopGains::Rescale(const GainScale& s) {
   limits.Rescale(s);
 }
 
+void PpcGains::Rescale(const GainScale& s) {
+  PrescribedPerformanceLoopGains::Rescale(s);
+  for (int i = 0; i < 3; ++i) rho1_inf[i] = std::max(rho1_inf[i], s.NoiseFloorY1(k1[i]));
+}
+
 void GappcGains::Validate() const {
   GappcGains copy = *this;
   CheckFieldRules(copy, "gappc gains");

@@ -14,6 +14,7 @@
 #include "auv/controller_registry.hpp"
 #include "auv/gain_scaling.hpp"
 #include "auv/los_pid.hpp"
+#include "auv/prescribed_performance.hpp"
 #include "auv/scenario.hpp"
 
 namespace auv {
@@ -195,21 +196,45 @@ Scenario Remus(const char* name) {
   return LoadScenario(std::string(AUV_SOURCE_DIR) + "/configs/scenarios/" + name + ".json");
 }
 
-TEST(RemusTest, EveryControllerCompletesEveryRemusScenarioWithRescaledBuiltInGains) {
+// on three sensor seeds: a gain rule that completes only on the committed noise draw is not a rule
+// (PPC's rescaled gains with their 0.05 floor diverged on half the seeds before the noise floor)
+TEST(RemusTest, EveryControllerCompletesEveryRemusScenarioWithRescaledBuiltInGainsOnAnySensorSeed) {
   const VehicleParams paper = LoadVehicle("vehicles/paper.json");
   for (const char* name : {"remus_helix", "remus_turns"}) {
-    const Scenario sc = Remus(name);
+    Scenario sc = Remus(name);
     ASSERT_TRUE(sc.actuators.enabled && sc.sensors.enabled);
-    const GainScale scale = GainScale::Between(paper, sc.vehicle, sc.actuators, sc.trajectory.speed);
+    const GainScale scale = GainScale::Between(paper, sc.vehicle, sc.actuators, sc.trajectory.speed, &sc.sensors);
     for (const ControllerType& type : ControllerTypes()) {
       const std::unique_ptr<Gains> built_in = LoadGains(type, type.default_gains_file);
       const std::unique_ptr<Gains> moved = type.rescale(*built_in, scale);
       const std::unique_ptr<Controller> c = type.make(*moved, ContextOf(sc));
-      const RolloutResult r = Simulate(sc, c.get());
-      EXPECT_FALSE(r.diverged()) << type.name << " on " << name << ": " << r.message;
-      EXPECT_LT(r.metrics.E_2, 5.0) << type.name << " on " << name;
+      for (int seed : {1, 2, 3}) {
+        sc.sensors.seed = seed;
+        const RolloutResult r = Simulate(sc, c.get());
+        EXPECT_FALSE(r.diverged()) << type.name << " on " << name << " seed " << seed << ": " << r.message;
+        EXPECT_LT(r.metrics.E_2, 5.0) << type.name << " on " << name << " seed " << seed;
+      }
     }
   }
+}
+
+// the noise floor of the rule: 3 (k1 sigma_p + sigma_v) per axis, only ever raising rho1_inf, and
+// nothing without sensors
+TEST(RemusTest, PpcRescaleRaisesTheFirstEnvelopeFloorToTheSensorNoiseOnly) {
+  const VehicleParams paper = LoadVehicle("vehicles/paper.json");
+  const Scenario sc = Remus("remus_helix");
+  PpcGains g;
+  g.k1 = Eigen::Vector3d(1.0, 2.0, 0.5);
+  g.rho1_inf = Eigen::Vector3d(0.05, 0.05, 5.0);
+  PpcGains noisy = g;
+  noisy.Rescale(GainScale::Between(paper, sc.vehicle, sc.actuators, sc.trajectory.speed, &sc.sensors));
+  const double sp = sc.sensors.position.sigma, sv = sc.sensors.velocity.sigma;
+  EXPECT_DOUBLE_EQ(noisy.rho1_inf[0], 3.0 * (1.0 * sp + sv));
+  EXPECT_DOUBLE_EQ(noisy.rho1_inf[1], 3.0 * (2.0 * sp + sv));
+  EXPECT_EQ(noisy.rho1_inf[2], 5.0);  // already wider than its floor
+  PpcGains perfect = g;
+  perfect.Rescale(GainScale::Between(paper, sc.vehicle, sc.actuators, sc.trajectory.speed));
+  EXPECT_EQ(perfect.rho1_inf, g.rho1_inf);
 }
 
 TEST(RemusTest, AppliedInputsInTheLogNeverExceedTheActuatorLimits) {

@@ -127,6 +127,8 @@ struct PpcGains : PrescribedPerformanceLoopGains {
   Eigen::Vector3d rho1_inf{0.05, 0.05, 0.05};  // m/s, constant final width of rho_1
 
   void Validate() const;
+  /// The loop gains' rule, and rho1_inf no narrower than the target's noise on y_1 (gain_scaling.hpp).
+  void Rescale(const GainScale& s);
 
   void VisitFields(FieldVisitor& v) {
     PrescribedPerformanceLoopGains::VisitFields(v);

@@ -40,19 +40,24 @@ class Rng {
   /// Uniform on [0, 1) with 53 random bits.
   double Uniform01() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
 
-  /// Standard normal (Box-Muller; the second draw of each pair is kept for the next call).
+  /// Standard normal (Marsaglia's polar method: a uniform point of the unit disc gives two
+  /// independent draws from one log and one square root, no sine or cosine; the second draw of each
+  /// pair is kept for the next call).
   double Normal() {
     if (has_spare_) {
       has_spare_ = false;
       return spare_;
     }
-    const double u1 = 1.0 - Uniform01();  // in (0, 1]
-    const double u2 = Uniform01();
-    const double radius = std::sqrt(-2.0 * std::log(u1));
-    const double angle = 2.0 * M_PI * u2;
-    spare_ = radius * std::sin(angle);
+    double a, b, s;
+    do {
+      a = 2.0 * Uniform01() - 1.0;
+      b = 2.0 * Uniform01() - 1.0;
+      s = a * a + b * b;
+    } while (s >= 1.0 || s == 0.0);
+    const double factor = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = b * factor;
     has_spare_ = true;
-    return radius * std::cos(angle);
+    return a * factor;
   }
 
  private:
