@@ -47,6 +47,23 @@ TEST(TuneParameterTest, LogScaleMapsTheUnitIntervalGeometrically) {
   EXPECT_DOUBLE_EQ(lin.ToValue(0.25), 0.0);
 }
 
+// the search's start point is the starting gains to the bit (a log round trip is not: for many
+// values exp(log(lo) + t (log(hi) - log(lo))) differs from the value in the last place)
+TEST(TuneParameterTest, TheStartsCoordinateMapsBackToTheStartExactly) {
+  int inexact_round_trips = 0;
+  for (double start : {131.48372093023255, 0.104125, 3.2845351193281287, 0.0341122, 1.0, 29.2}) {
+    TuneParameter p;
+    p.lower = 0.01;
+    p.upper = 600.0;
+    p.log = true;
+    p.start = start;
+    EXPECT_EQ(p.ToValue(p.ToUnit(p.start)), start);
+    const double t = p.ToUnit(start);
+    inexact_round_trips += std::exp(std::log(p.lower) + t * (std::log(p.upper) - std::log(p.lower))) != start;
+  }
+  EXPECT_GT(inexact_round_trips, 0);  // what the exact start guards against
+}
+
 TEST(OptimizerTest, GlobalThenLocalFindsTheKnownOptimumOfABowl) {
   const Bowl bowl;
   SearchOptions o;

@@ -358,6 +358,9 @@ TuneJob Resolve(TuneJobFile file,
 }  // namespace
 
 double TuneParameter::ToValue(double unit) const {
+  // the start's own coordinate gives the start exactly: exp(log(x)) is not always x, and a run
+  // with noisy sensors and saturating fins can move far on one ulp of a gain
+  if (unit == ToUnit(start)) return start;
   const double t = std::clamp(unit, 0.0, 1.0);
   if (log) return std::exp(std::log(lower) + t * (std::log(upper) - std::log(lower)));
   return lower + t * (upper - lower);

@@ -185,7 +185,8 @@ struct TuneParameter {
   bool log{false};  // log scale: the search is uniform in log(value)
   double start{0};  // the starting gains' value (clamped into the bounds)
 
-  /// Unit-cube coordinate -> gain value (lower at 0, upper at 1; geometric when log).
+  /// Unit-cube coordinate -> gain value (lower at 0, upper at 1; geometric when log); the
+  /// coordinate ToUnit(start) gives `start` exactly, so the search's first point is the start.
   double ToValue(double unit) const;
   /// Gain value -> unit-cube coordinate (clamped to [0, 1]).
   double ToUnit(double value) const;
