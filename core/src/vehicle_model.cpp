@@ -59,7 +59,9 @@ void VehicleParams::Validate() const {
                         std::string("/") + field,
                         FormatNumber(value),
                         std::string("makes the ") + block + " block of the mass matrix not positive definite (" +
-                            FormatNumber(a) + " * " + FormatNumber(d) + " <= " + FormatNumber(off) + "^2)",
+                            FormatNumber(a) + " * " + FormatNumber(d) + " <= (" + FormatNumber(off) +
+                            ")^2, the product of the diagonal entries against the square of the mean off-diagonal "
+                            "entry)",
                         "vehicle");
     }
   };

@@ -55,6 +55,15 @@ const std::string kDeep = "{\"description\": " + std::string(100000, '[') + std:
 
 std::string Src(const std::string& rel) { return std::string(AUV_SOURCE_DIR) + "/" + rel; }
 
+// the paper vehicle as an inline vehicle object (every required field)
+json PaperVehicle() {
+  std::ifstream in(Src("configs/vehicles/paper.json"));
+  json v = json::parse(in);
+  v.erase("name");
+  v.erase("description");
+  return v;
+}
+
 void ScenarioCases(std::vector<BadInput>* out) {
   struct P {
     const char* name;
@@ -143,6 +152,34 @@ void ScenarioCases(std::vector<BadInput>* out) {
        With(kScenario, "/vehicle", {{"m11", 215}}),
        "/vehicle/m22: required field is missing"},
       {"vehicle_wrong_type", With(kScenario, "/vehicle", 3), "/vehicle: must be a vehicle object or the path"},
+      // the real-vehicle parts: actuators, sensors, the extended model's mass matrix
+      {"actuators_thrust_range",
+       With(kScenario, "/actuators", {{"enabled", true}, {"thrust_min", 10}, {"thrust_max", 5}}),
+       "/actuators/thrust_max: must be > thrust_min = 10"},
+      {"actuators_fin_limit_zero",
+       With(kScenario, "/actuators", {{"enabled", true}, {"fin_max_deg", 0}}),
+       "/actuators/fin_max_deg: must be finite and in (0, 90)"},
+      {"actuators_rate_limit_zero",
+       With(kScenario, "/actuators", {{"enabled", true}, {"fin_rate_max_deg", 0}}),
+       "/actuators/fin_rate_max_deg: must be finite and > 0"},
+      {"actuators_negative_servo_lag",
+       With(kScenario, "/actuators", {{"enabled", true}, {"fin_time_constant", -0.1}}),
+       "/actuators/fin_time_constant: must be finite and >= 0"},
+      {"actuators_negative_thrust_lag",
+       With(kScenario, "/actuators", {{"enabled", true}, {"thrust_time_constant", -1}}),
+       "/actuators/thrust_time_constant: must be finite and >= 0"},
+      {"sensors_fractional_latency",
+       With(kScenario, "/sensors", {{"enabled", true}, {"latency_steps", 1.5}}),
+       "/sensors/latency_steps: must be an integer"},
+      {"sensors_negative_sigma",
+       With(kScenario, "/sensors", {{"enabled", true}, {"velocity", {{"sigma", -0.1}}}}),
+       "/sensors/velocity/sigma: must be finite and >= 0"},
+      {"sensors_negative_fix_period",
+       With(kScenario, "/sensors", {{"enabled", true}, {"position_fix_period", -1}}),
+       "/sensors/position_fix_period: must be finite and >= 0"},
+      {"vehicle_mass_matrix_not_positive_definite",
+       With(With(kScenario, "/vehicle", PaperVehicle()), "/vehicle/Yrdot", 500.0),
+       "/vehicle/Yrdot: makes the sway-yaw block of the mass matrix not positive definite"},
   };
   for (const P& c : cases) {
     out->push_back({"scenario_" + std::string(c.name),
