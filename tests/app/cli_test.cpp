@@ -178,6 +178,30 @@ TEST(CliTest, CompareRegeneratesBothTablesAsParsableFiles) {
   EXPECT_EQ(Slurp(out + "/table2.md"), first);
 }
 
+// a user's suite (no published values): the table has no paper columns, and with actuators in the
+// plant it gives each actuator's saturated fraction
+TEST(CliTest, AUsersSuiteGetsATableWithoutPaperColumnsAndWithSaturation) {
+  const std::string src = AUV_SOURCE_DIR;
+  const std::string suite = Write("user_suite.json",
+                                  R"({"name": "user", "description": "two gain sets on the REMUS helix",
+    "controllers": [{"name": "dcarc", "label": "dcarc_a", "gains": ")" +
+                                      src + R"(/configs/gains/remus/dcarc.rescaled.json"},
+                    {"name": "los_pid", "gains": ")" +
+                                      src + R"(/configs/gains/remus/los_pid.rescaled.json"}],
+    "scenarios": [{"table": "helix", "title": "REMUS helix", "scenario": ")" +
+                                      src + R"(/configs/scenarios/remus_helix.json"}]})");
+  const std::string out = auv::test::TestPath("user_suite_out");
+  const Result r = RunAuvtune("compare " + suite + " --out " + out + " -q");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string md = Slurp(out + "/helix.md");
+  EXPECT_EQ(md.find(" paper |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| controller | e_l | e_b | E_2 | L2_tau1 | L2_tau23 | sat_thrust | sat_pitch_fin | sat_yaw_fin |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| DCARC (a) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| LOS-PID |"), std::string::npos) << md;
+}
+
 // the numbers of a whitespace-separated data column, `col` counted from 1, # lines skipped
 std::vector<double> DataColumn(const std::string& text, int col) {
   std::vector<double> out;
