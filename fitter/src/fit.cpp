@@ -62,7 +62,7 @@ DynamicsCoefficients<T> Coefficients(const T* p, const ResidualSettings& s) {
   c.Nrr = p[14];
   c.restoring = p[kFitRestoring];
   c.w_minus_b = p[kFitBuoyancy];
-  c.extended = true;  // with W - B free, the buoyancy's surge component -(W - B) sin(theta) too
+  c.surge_buoyancy = true;  // with W - B free, the buoyancy's surge component -(W - B) sin(theta) too
   c.pitch_munk_sign = s.pitch_munk_sign;
   return c;
 }
@@ -581,6 +581,7 @@ void ParameterTable(const std::array<double, kNumFitParams>& init_phys,
                     const std::array<bool, kNumFitParams>& fixed,
                     const Eigen::Matrix<double, kNumFitParams, kNumFitParams>& cov,
                     const double* block,
+                    double weight,
                     const FitOptions& options,
                     FitResult* out) {
   out->correlation = Eigen::MatrixXd::Constant(kNumFitParams, kNumFitParams, NAN);
@@ -596,7 +597,8 @@ void ParameterTable(const std::array<double, kNumFitParams>& init_phys,
     } else {
       pe.std_error = out->covariance_ok ? std::sqrt(std::max(0.0, cov(i, i))) : NAN;  // inf: not identifiable
     }
-    pe.relative_std_error = pe.std_error / std::abs(pe.estimate);
+    // the buoyancy offset is zero on a trimmed vehicle: its standard error relative to the weight
+    pe.relative_std_error = pe.std_error / (i == kFitBuoyancy ? weight : std::abs(pe.estimate));
     // the lower bound of the block entries (BuildProblem), with a margin for the solver's last step
     pe.at_bound = !pe.fixed && i < kFitRestoring && block[i] <= 1.5 * kBlockLowerBound;
     pe.well_determined = !pe.fixed && !pe.at_bound && std::isfinite(pe.relative_std_error) &&
@@ -703,8 +705,15 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
     return BlockCovariance(windows, costs, fixed, options, block.data(), &problem, &out);
   }();
   out.covariance_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
-  ParameterTable(
-      init_phys, ee_phys, est, fixed, PhysicalCovariance(cov_block, out.sigma_scale), block.data(), options, &out);
+  ParameterTable(init_phys,
+                 ee_phys,
+                 est,
+                 fixed,
+                 PhysicalCovariance(cov_block, out.sigma_scale),
+                 block.data(),
+                 initial.W,
+                 options,
+                 &out);
   out.model = Adequacy(windows, block.data(), settings, options.inadequate_rms_ratio, &out.residual_rms);
   out.advice = Advice(out, options);
   return out;

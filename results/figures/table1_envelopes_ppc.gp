@@ -2,52 +2,43 @@
 set terminal pngcairo size 1000,860 noenhanced font 'sans,10'
 set output 'table1_envelopes_ppc.png'
 reset session
-set multiplot layout 5,2 title 'table1: ppc errors inside the prescribed envelopes (right: t in [1900, 2200] s)'
+set multiplot layout 5,2 title 'Table 1: 20 % model inaccuracy, no current: ppc errors inside the prescribed envelopes (right: t in [1900, 2200] s)'
 set grid
 set lmargin 12
 set offsets 0, 0, graph 0.1, graph 0.1
-set ylabel 'y1_1'
-set key top right
-unset xlabel
-set xrange [0:2200]
-plot 'table1_ppc_envelopes.dat' using 1:2 with lines lw 1.2 lc rgb '#1f77b4' title 'y1_1', '' using 1:3 with lines dt 2 lc rgb '#d62728' title '+-rho1_1', '' using 1:(-$3) with lines dt 2 lc rgb '#d62728' notitle
-unset ylabel
-unset key
-set xrange [1900:2200]
-plot 'table1_ppc_envelopes.dat' using 1:2 with lines lw 1.2 lc rgb '#1f77b4' title 'y1_1', '' using 1:3 with lines dt 2 lc rgb '#d62728' title '+-rho1_1', '' using 1:(-$3) with lines dt 2 lc rgb '#d62728' notitle
-set ylabel 'y1_2'
-unset key
-unset xlabel
-set xrange [0:2200]
-plot 'table1_ppc_envelopes.dat' using 1:4 with lines lw 1.2 lc rgb '#1f77b4' title 'y1_2', '' using 1:5 with lines dt 2 lc rgb '#d62728' title '+-rho1_2', '' using 1:(-$5) with lines dt 2 lc rgb '#d62728' notitle
-unset ylabel
-unset key
-set xrange [1900:2200]
-plot 'table1_ppc_envelopes.dat' using 1:4 with lines lw 1.2 lc rgb '#1f77b4' title 'y1_2', '' using 1:5 with lines dt 2 lc rgb '#d62728' title '+-rho1_2', '' using 1:(-$5) with lines dt 2 lc rgb '#d62728' notitle
-set ylabel 'y1_3'
-unset key
-unset xlabel
-set xrange [0:2200]
-plot 'table1_ppc_envelopes.dat' using 1:6 with lines lw 1.2 lc rgb '#1f77b4' title 'y1_3', '' using 1:7 with lines dt 2 lc rgb '#d62728' title '+-rho1_3', '' using 1:(-$7) with lines dt 2 lc rgb '#d62728' notitle
-unset ylabel
-unset key
-set xrange [1900:2200]
-plot 'table1_ppc_envelopes.dat' using 1:6 with lines lw 1.2 lc rgb '#1f77b4' title 'y1_3', '' using 1:7 with lines dt 2 lc rgb '#d62728' title '+-rho1_3', '' using 1:(-$7) with lines dt 2 lc rgb '#d62728' notitle
-set ylabel 'y2_1'
-unset key
-unset xlabel
-set xrange [0:2200]
-plot 'table1_ppc_envelopes.dat' using 1:8 with lines lw 1.2 lc rgb '#1f77b4' title 'y2_1', '' using 1:9 with lines dt 2 lc rgb '#d62728' title '+-rho2_1', '' using 1:(-$9) with lines dt 2 lc rgb '#d62728' notitle
-unset ylabel
-unset key
-set xrange [1900:2200]
-plot 'table1_ppc_envelopes.dat' using 1:8 with lines lw 1.2 lc rgb '#1f77b4' title 'y2_1', '' using 1:9 with lines dt 2 lc rgb '#d62728' title '+-rho2_1', '' using 1:(-$9) with lines dt 2 lc rgb '#d62728' notitle
-set ylabel 'y2_2'
-unset key
 set xlabel 't [s]'
+set ylabel 'y1_1 [m/s]'
+set key top right
+set xrange [0:2200]
+plot 'table1_ppc_envelopes.dat' using 1:2 with lines lw 1.2 lc rgb '#1f77b4' title 'y1_1', '' using 1:3 with lines dt 2 lc rgb '#d62728' title '+-rho1_1', '' using 1:(-$3) with lines dt 2 lc rgb '#d62728' notitle
+unset key
+set xrange [1900:2200]
+plot 'table1_ppc_envelopes.dat' using 1:2 with lines lw 1.2 lc rgb '#1f77b4' title 'y1_1', '' using 1:3 with lines dt 2 lc rgb '#d62728' title '+-rho1_1', '' using 1:(-$3) with lines dt 2 lc rgb '#d62728' notitle
+set ylabel 'y1_2 [m/s]'
+unset key
+set xrange [0:2200]
+plot 'table1_ppc_envelopes.dat' using 1:4 with lines lw 1.2 lc rgb '#1f77b4' title 'y1_2', '' using 1:5 with lines dt 2 lc rgb '#d62728' title '+-rho1_2', '' using 1:(-$5) with lines dt 2 lc rgb '#d62728' notitle
+unset key
+set xrange [1900:2200]
+plot 'table1_ppc_envelopes.dat' using 1:4 with lines lw 1.2 lc rgb '#1f77b4' title 'y1_2', '' using 1:5 with lines dt 2 lc rgb '#d62728' title '+-rho1_2', '' using 1:(-$5) with lines dt 2 lc rgb '#d62728' notitle
+set ylabel 'y1_3 [m/s]'
+unset key
+set xrange [0:2200]
+plot 'table1_ppc_envelopes.dat' using 1:6 with lines lw 1.2 lc rgb '#1f77b4' title 'y1_3', '' using 1:7 with lines dt 2 lc rgb '#d62728' title '+-rho1_3', '' using 1:(-$7) with lines dt 2 lc rgb '#d62728' notitle
+unset key
+set xrange [1900:2200]
+plot 'table1_ppc_envelopes.dat' using 1:6 with lines lw 1.2 lc rgb '#1f77b4' title 'y1_3', '' using 1:7 with lines dt 2 lc rgb '#d62728' title '+-rho1_3', '' using 1:(-$7) with lines dt 2 lc rgb '#d62728' notitle
+set ylabel 'y2_1 [rad/s]'
+unset key
+set xrange [0:2200]
+plot 'table1_ppc_envelopes.dat' using 1:8 with lines lw 1.2 lc rgb '#1f77b4' title 'y2_1', '' using 1:9 with lines dt 2 lc rgb '#d62728' title '+-rho2_1', '' using 1:(-$9) with lines dt 2 lc rgb '#d62728' notitle
+unset key
+set xrange [1900:2200]
+plot 'table1_ppc_envelopes.dat' using 1:8 with lines lw 1.2 lc rgb '#1f77b4' title 'y2_1', '' using 1:9 with lines dt 2 lc rgb '#d62728' title '+-rho2_1', '' using 1:(-$9) with lines dt 2 lc rgb '#d62728' notitle
+set ylabel 'y2_2 [rad/s]'
+unset key
 set xrange [0:2200]
 plot 'table1_ppc_envelopes.dat' using 1:10 with lines lw 1.2 lc rgb '#1f77b4' title 'y2_2', '' using 1:11 with lines dt 2 lc rgb '#d62728' title '+-rho2_2', '' using 1:(-$11) with lines dt 2 lc rgb '#d62728' notitle
-unset ylabel
 unset key
 set xrange [1900:2200]
 plot 'table1_ppc_envelopes.dat' using 1:10 with lines lw 1.2 lc rgb '#1f77b4' title 'y2_2', '' using 1:11 with lines dt 2 lc rgb '#d62728' title '+-rho2_2', '' using 1:(-$11) with lines dt 2 lc rgb '#d62728' notitle

@@ -2,29 +2,24 @@
 set terminal pngcairo size 1000,800 noenhanced font 'sans,10'
 set output 'table1_inputs_speeds_angles.png'
 reset session
-set multiplot layout 3,2 columnsfirst title 'table1: inputs, speed and angles'
+set multiplot layout 3,2 columnsfirst title 'Table 1: 20 % model inaccuracy, no current: inputs, speed and angles'
 set grid
 set key top right
+set xlabel 't [s]'
 set xrange [0:2200]
 set lmargin 12
 set ylabel 'tau1 surge force [N]'
-unset xlabel
-plot 'table1_gappc.dat' using 1:18 with lines lw 1.2 title 'gappc', 'table1_ppc.dat' using 1:18 with lines lw 1.2 title 'ppc', 'table1_dcarc.dat' using 1:18 with lines lw 1.2 title 'dcarc', 'table1_los_pid.dat' using 1:18 with lines lw 1.2 title 'los_pid'
+plot 'table1_gappc.dat' using 1:18 with lines lw 1.2 lc rgb '#1f77b4' title 'gappc', 'table1_ppc.dat' using 1:18 with lines lw 1.2 lc rgb '#d62728' title 'ppc', 'table1_dcarc.dat' using 1:18 with lines lw 1.2 lc rgb '#2ca02c' title 'dcarc', 'table1_los_pid.dat' using 1:18 with lines lw 1.2 lc rgb '#9467bd' title 'los_pid'
 set ylabel 'tau2 pitch moment [N m]'
-unset xlabel
 unset key
-plot 'table1_gappc.dat' using 1:19 with lines lw 1.2 title 'gappc', 'table1_ppc.dat' using 1:19 with lines lw 1.2 title 'ppc', 'table1_dcarc.dat' using 1:19 with lines lw 1.2 title 'dcarc', 'table1_los_pid.dat' using 1:19 with lines lw 1.2 title 'los_pid'
+plot 'table1_gappc.dat' using 1:19 with lines lw 1.2 lc rgb '#1f77b4' title 'gappc', 'table1_ppc.dat' using 1:19 with lines lw 1.2 lc rgb '#d62728' title 'ppc', 'table1_dcarc.dat' using 1:19 with lines lw 1.2 lc rgb '#2ca02c' title 'dcarc', 'table1_los_pid.dat' using 1:19 with lines lw 1.2 lc rgb '#9467bd' title 'los_pid'
 set ylabel 'tau3 yaw moment [N m]'
-set xlabel 't [s]'
-plot 'table1_gappc.dat' using 1:20 with lines lw 1.2 title 'gappc', 'table1_ppc.dat' using 1:20 with lines lw 1.2 title 'ppc', 'table1_dcarc.dat' using 1:20 with lines lw 1.2 title 'dcarc', 'table1_los_pid.dat' using 1:20 with lines lw 1.2 title 'los_pid'
+plot 'table1_gappc.dat' using 1:20 with lines lw 1.2 lc rgb '#1f77b4' title 'gappc', 'table1_ppc.dat' using 1:20 with lines lw 1.2 lc rgb '#d62728' title 'ppc', 'table1_dcarc.dat' using 1:20 with lines lw 1.2 lc rgb '#2ca02c' title 'dcarc', 'table1_los_pid.dat' using 1:20 with lines lw 1.2 lc rgb '#9467bd' title 'los_pid'
 set ylabel 'u surge speed [m/s]'
-unset xlabel
-plot 'table1_gappc.dat' using 1:12 with lines lw 1.2 title 'gappc', 'table1_ppc.dat' using 1:12 with lines lw 1.2 title 'ppc', 'table1_dcarc.dat' using 1:12 with lines lw 1.2 title 'dcarc', 'table1_los_pid.dat' using 1:12 with lines lw 1.2 title 'los_pid'
+plot 'table1_gappc.dat' using 1:12 with lines lw 1.2 lc rgb '#1f77b4' title 'gappc', 'table1_ppc.dat' using 1:12 with lines lw 1.2 lc rgb '#d62728' title 'ppc', 'table1_dcarc.dat' using 1:12 with lines lw 1.2 lc rgb '#2ca02c' title 'dcarc', 'table1_los_pid.dat' using 1:12 with lines lw 1.2 lc rgb '#9467bd' title 'los_pid'
 set ylabel 'theta pitch [deg]'
-unset xlabel
-plot 'table1_gappc.dat' using 1:16 with lines lw 1.2 title 'gappc', 'table1_ppc.dat' using 1:16 with lines lw 1.2 title 'ppc', 'table1_dcarc.dat' using 1:16 with lines lw 1.2 title 'dcarc', 'table1_los_pid.dat' using 1:16 with lines lw 1.2 title 'los_pid'
+plot 'table1_gappc.dat' using 1:16 with lines lw 1.2 lc rgb '#1f77b4' title 'gappc', 'table1_ppc.dat' using 1:16 with lines lw 1.2 lc rgb '#d62728' title 'ppc', 'table1_dcarc.dat' using 1:16 with lines lw 1.2 lc rgb '#2ca02c' title 'dcarc', 'table1_los_pid.dat' using 1:16 with lines lw 1.2 lc rgb '#9467bd' title 'los_pid'
 set ylabel 'psi yaw [deg] (unwrapped)'
-set xlabel 't [s]'
-plot 'table1_gappc.dat' using 1:17 with lines lw 1.2 title 'gappc', 'table1_ppc.dat' using 1:17 with lines lw 1.2 title 'ppc', 'table1_dcarc.dat' using 1:17 with lines lw 1.2 title 'dcarc', 'table1_los_pid.dat' using 1:17 with lines lw 1.2 title 'los_pid'
+plot 'table1_gappc.dat' using 1:17 with lines lw 1.2 lc rgb '#1f77b4' title 'gappc', 'table1_ppc.dat' using 1:17 with lines lw 1.2 lc rgb '#d62728' title 'ppc', 'table1_dcarc.dat' using 1:17 with lines lw 1.2 lc rgb '#2ca02c' title 'dcarc', 'table1_los_pid.dat' using 1:17 with lines lw 1.2 lc rgb '#9467bd' title 'los_pid'
 unset multiplot
 set output

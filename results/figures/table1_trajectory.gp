@@ -2,13 +2,14 @@
 set terminal pngcairo size 1000,700 noenhanced font 'sans,10'
 set output 'table1_trajectory.png'
 reset session
-set title 'table1: trajectories against the reference'
+set title 'Table 1: 20 % model inaccuracy, no current: trajectories against the reference'
 set xlabel 'x north [m]'
 set ylabel 'y east [m]'
-set zlabel '-z up [m]' rotate parallel
+set zlabel 'depth z [m]' rotate parallel
+set zrange [*:*] reverse
 set ticslevel 0
 set view 62, 35
 set key top left
 set grid
-splot 'table1_gappc.dat' using 5:6:(-$7) with lines lw 2.5 dt 2 lc rgb 'black' title 'reference', 'table1_gappc.dat' using 2:3:(-$4) with lines lw 1.2 title 'gappc', 'table1_ppc.dat' using 2:3:(-$4) with lines lw 1.2 title 'ppc', 'table1_dcarc.dat' using 2:3:(-$4) with lines lw 1.2 title 'dcarc', 'table1_los_pid.dat' using 2:3:(-$4) with lines lw 1.2 title 'los_pid'
+splot 'table1_gappc.dat' using 5:6:7 with lines lw 2.5 dt 2 lc rgb 'black' title 'reference', 'table1_gappc.dat' using 2:3:4 with lines lw 1.2 lc rgb '#1f77b4' title 'gappc', 'table1_ppc.dat' using 2:3:4 with lines lw 1.2 lc rgb '#d62728' title 'ppc', 'table1_dcarc.dat' using 2:3:4 with lines lw 1.2 lc rgb '#2ca02c' title 'dcarc', 'table1_los_pid.dat' using 2:3:4 with lines lw 1.2 lc rgb '#9467bd' title 'los_pid'
 set output

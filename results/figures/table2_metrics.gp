@@ -2,24 +2,37 @@
 set terminal pngcairo size 1000,700 noenhanced font 'sans,10'
 set output 'table2_metrics.png'
 reset session
-set multiplot layout 2,3 title 'table2: metrics, ours against the paper'
-set style data histograms
-set style histogram clustered gap 1
+set multiplot layout 2,3 title 'table2: metrics of every run (hollow: the paper''s values)'
 set style fill solid 0.8 border -1
-set boxwidth 0.9
+set boxwidth 0.4
 set grid ytics
-set key top center horizontal
-set yrange [0:*]
-set offsets 0, 0, graph 0.2, 0
+unset key
+set xrange [-0.6:3.6]
+set offsets 0, 0, graph 0.15, 0
 set title 'e_l'
-plot 'table2_metrics.dat' index 0 using 2:xtic(1) title 'ours', '' index 0 using 3 title 'paper'
+set ylabel 'e_l [m]'
+set xlabel 'run'
+set yrange [0:*]
+plot 'table2_metrics.dat' index 0 using ($1 - 0.2):3:5:xtic(2) with boxes lc rgb variable notitle, '' index 0 using ($1 + 0.2):4 with boxes fs empty lc rgb 'black' notitle
 set title 'e_b'
-plot 'table2_metrics.dat' index 1 using 2:xtic(1) title 'ours', '' index 1 using 3 title 'paper'
+set ylabel 'e_b [m]'
+set xlabel 'run'
+set yrange [0:*]
+plot 'table2_metrics.dat' index 1 using ($1 - 0.2):3:5:xtic(2) with boxes lc rgb variable notitle, '' index 1 using ($1 + 0.2):4 with boxes fs empty lc rgb 'black' notitle
 set title 'E_2'
-plot 'table2_metrics.dat' index 2 using 2:xtic(1) title 'ours', '' index 2 using 3 title 'paper'
+set ylabel 'E_2 [m]'
+set xlabel 'run'
+set yrange [0:*]
+plot 'table2_metrics.dat' index 2 using ($1 - 0.2):3:5:xtic(2) with boxes lc rgb variable notitle, '' index 2 using ($1 + 0.2):4 with boxes fs empty lc rgb 'black' notitle
 set title 'L2_tau1'
-plot 'table2_metrics.dat' index 3 using 2:xtic(1) title 'ours', '' index 3 using 3 title 'paper'
+set ylabel 'L2_tau1 [N]'
+set xlabel 'run'
+set yrange [0:*]
+plot 'table2_metrics.dat' index 3 using ($1 - 0.2):3:5:xtic(2) with boxes lc rgb variable notitle, '' index 3 using ($1 + 0.2):4 with boxes fs empty lc rgb 'black' notitle
 set title 'L2_tau23'
-plot 'table2_metrics.dat' index 4 using 2:xtic(1) title 'ours', '' index 4 using 3 title 'paper'
+set ylabel 'L2_tau23 [N m]'
+set xlabel 'run'
+set yrange [0:*]
+plot 'table2_metrics.dat' index 4 using ($1 - 0.2):3:5:xtic(2) with boxes lc rgb variable notitle, '' index 4 using ($1 + 0.2):4 with boxes fs empty lc rgb 'black' notitle
 unset multiplot
 set output

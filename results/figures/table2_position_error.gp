@@ -2,20 +2,20 @@
 set terminal pngcairo size 1000,700 noenhanced font 'sans,10'
 set output 'table2_position_error.png'
 reset session
-set multiplot layout 3,1 title 'table2: position error (shaded: metric windows)'
+set multiplot layout 3,1 title 'Table 2: 20 % model inaccuracy plus time-varying current: position error (shaded: metric windows)'
 set grid
 set key top right
+set xlabel 't [s]'
 set xrange [0:2200]
 set lmargin 12
 set object 1 rect from first 450, graph 0 to first 650, graph 1 fillcolor rgb '#e4e4e4' fillstyle solid 1.0 noborder behind
 set object 2 rect from first 1900, graph 0 to first 2200, graph 1 fillcolor rgb '#e4e4e4' fillstyle solid 1.0 noborder behind
 set ylabel 'x - x_d [m]'
-plot 'table2_gappc.dat' using 1:8 with lines lw 1.2 title 'gappc', 'table2_ppc.dat' using 1:8 with lines lw 1.2 title 'ppc', 'table2_dcarc.dat' using 1:8 with lines lw 1.2 title 'dcarc', 'table2_los_pid.dat' using 1:8 with lines lw 1.2 title 'los_pid'
+plot 'table2_gappc.dat' using 1:8 with lines lw 1.2 lc rgb '#1f77b4' title 'gappc', 'table2_ppc.dat' using 1:8 with lines lw 1.2 lc rgb '#d62728' title 'ppc', 'table2_dcarc.dat' using 1:8 with lines lw 1.2 lc rgb '#2ca02c' title 'dcarc', 'table2_los_pid.dat' using 1:8 with lines lw 1.2 lc rgb '#9467bd' title 'los_pid'
 set ylabel 'y - y_d [m]'
 unset key
-plot 'table2_gappc.dat' using 1:9 with lines lw 1.2 title 'gappc', 'table2_ppc.dat' using 1:9 with lines lw 1.2 title 'ppc', 'table2_dcarc.dat' using 1:9 with lines lw 1.2 title 'dcarc', 'table2_los_pid.dat' using 1:9 with lines lw 1.2 title 'los_pid'
-set ylabel 'z - z_d [m]'
-set xlabel 't [s]'
-plot 'table2_gappc.dat' using 1:10 with lines lw 1.2 title 'gappc', 'table2_ppc.dat' using 1:10 with lines lw 1.2 title 'ppc', 'table2_dcarc.dat' using 1:10 with lines lw 1.2 title 'dcarc', 'table2_los_pid.dat' using 1:10 with lines lw 1.2 title 'los_pid'
+plot 'table2_gappc.dat' using 1:9 with lines lw 1.2 lc rgb '#1f77b4' title 'gappc', 'table2_ppc.dat' using 1:9 with lines lw 1.2 lc rgb '#d62728' title 'ppc', 'table2_dcarc.dat' using 1:9 with lines lw 1.2 lc rgb '#2ca02c' title 'dcarc', 'table2_los_pid.dat' using 1:9 with lines lw 1.2 lc rgb '#9467bd' title 'los_pid'
+set ylabel 'z - z_d [m] (down)'
+plot 'table2_gappc.dat' using 1:10 with lines lw 1.2 lc rgb '#1f77b4' title 'gappc', 'table2_ppc.dat' using 1:10 with lines lw 1.2 lc rgb '#d62728' title 'ppc', 'table2_dcarc.dat' using 1:10 with lines lw 1.2 lc rgb '#2ca02c' title 'dcarc', 'table2_los_pid.dat' using 1:10 with lines lw 1.2 lc rgb '#9467bd' title 'los_pid'
 unset multiplot
 set output

@@ -99,6 +99,7 @@ AUV_INLINE_ROWS void CalcVehicleDrift(const DynamicsCoefficients<T>& p,
     xdot[7] = (p.m11 * u * q - p.Zw * w - p.Zww * abs(w) * w + p.w_minus_b * ct) / p.m33;
     xdot[8] = p.pitch_munk_sign * (p.m33 - p.m11) * u * w - p.Mq * q - p.Mqq * abs(q) * q - p.restoring * st;
     xdot[9] = -(p.m22 - p.m11) * u * v - p.Nr * r - p.Nrr * abs(r) * r;
+    if (p.surge_buoyancy) xdot[5] -= p.w_minus_b * st;
     return;
   }
   internal::CalcExtendedDynamicsRows(p, x, ct, st, xdot);

@@ -23,6 +23,9 @@ struct DynamicsCoefficients {
 
   // the terms of a real torpedo (VehicleParams "extended" fields); used only when `extended`
   bool extended{false};
+  // the paper's model with the buoyancy's surge component -(W - B) sin(theta) as well (the fitter,
+  // which estimates W - B; the extended model always has it)
+  bool surge_buoyancy{false};
   bool coupled_vr{false}, coupled_wq{false};  // non-zero M26 or M62; M35 or M53 (else: divisions)
   T M26{0}, M62{0}, M35{0}, M53{0};           // kg m, sway-yaw and heave-pitch mass couplings
   T Yr{0}, Nv{0}, Zq{0}, Mw{0};               // linear cross damping (signed, entering with +)

@@ -3,6 +3,7 @@ set terminal pngcairo size 1000,700 noenhanced font 'sans,10'
 set output 'fit_clean_residuals.png'
 reset session
 set title 'model fit: RMS residual per channel'
+set xlabel 'channel'
 set ylabel 'RMS (channel units)'
 set grid ytics
 set style data histograms

@@ -21,7 +21,7 @@ struct ParameterEstimate {
   double equation_error{0};      // value after the equation-error pass (= initial when skipped or fixed)
   double estimate{0};            // fitted value
   double std_error{0};           // standard error (NaN when not computable; 0 when fixed)
-  double relative_std_error{0};  // std_error / |estimate|
+  double relative_std_error{0};  // std_error / |estimate| (w_minus_b: std_error / W, its estimate may be 0)
   bool fixed{false};
   bool at_bound{false};         // free and ended on its lower bound (a mass or drag at zero, m22 or m33 at m11)
   bool well_determined{false};  // free, not at a bound, and relative_std_error <= well_determined_rel_std
