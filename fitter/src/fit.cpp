@@ -187,68 +187,52 @@ std::vector<Window> MakeWindows(const std::vector<IdentLog>& logs, double window
   return out;
 }
 
-// sums of squared raw (unweighted, unrobustified) residuals per channel over windows
-void AccumulateRaw(const std::vector<Window>& windows,
-                   const double* block,
-                   const ResidualSettings& weighted,
-                   std::array<double, kNumFitChannels>* sum_sq,
-                   long* count) {
+// the raw (unweighted, unrobustified) residuals of the predicted samples, channel by channel,
+// window after window (sample 0 of a window is its start state itself, not a prediction)
+struct RawResiduals {
+  std::array<std::vector<double>, kNumFitChannels> e;
+  std::vector<std::size_t> starts;  // where each window starts in e[ch], and one past the last
+
+  double Rms(int ch) const {
+    double sum_sq = 0;
+    for (double d : e[ch]) sum_sq += d * d;
+    return e[ch].empty() ? NAN : std::sqrt(sum_sq / static_cast<double>(e[ch].size()));
+  }
+};
+
+RawResiduals RawResidualsOf(const std::vector<Window>& windows, const double* block, const ResidualSettings& weighted) {
   ResidualSettings raw = weighted;
   raw.inv_sigma.fill(1.0);
   raw.loss = FitOptions::Loss::kNone;
+  RawResiduals out;
   std::vector<double> res;
   for (const Window& w : windows) {
     const WindowResidual f(&w.log->x[w.start], &w.log->tau[w.start], w.steps, w.log->dt, &raw);
     res.resize(static_cast<std::size_t>(f.num_residuals()));
     f(block, w.state.data(), res.data());
-    // sample 0 is the start state itself: count the predicted samples only
+    out.starts.push_back(out.e[0].size());
     for (int k = 1; k <= w.steps; ++k) {
-      for (int ch = 0; ch < kNumFitChannels; ++ch) {
-        const double d = res[static_cast<std::size_t>(k * kNumFitChannels + ch)];
-        (*sum_sq)[ch] += d * d;
-      }
+      for (int ch = 0; ch < kNumFitChannels; ++ch)
+        out.e[ch].push_back(res[static_cast<std::size_t>(k * kNumFitChannels + ch)]);
     }
-    *count += w.steps;
   }
+  out.starts.push_back(out.e[0].size());
+  return out;
 }
 
-// the model-adequacy figures from the raw residuals of the predicted samples: rms against sigma, and
+// the model-adequacy figures from the raw residuals: rms and robust spread against sigma, and
 // whiteness by autocorrelations pooled over the windows (no lag pair crosses a window boundary)
-ModelAdequacy Adequacy(const std::vector<Window>& windows,
-                       const double* block,
-                       const ResidualSettings& weighted,
-                       double rms_ratio_limit,
-                       std::array<double, kNumFitChannels>* residual_rms) {
+ModelAdequacy Adequacy(const RawResiduals& raw, const ResidualSettings& weighted, double rms_ratio_limit) {
   constexpr int kLags = ModelAdequacy::kLjungBoxLags;
-  ResidualSettings raw = weighted;
-  raw.inv_sigma.fill(1.0);
-  raw.loss = FitOptions::Loss::kNone;
-  // the residuals, window after window, and where each window starts in that sequence
-  std::array<std::vector<double>, kNumFitChannels> e;
-  std::vector<std::size_t> starts;
-  std::vector<double> res;
-  for (const Window& w : windows) {
-    const WindowResidual f(&w.log->x[w.start], &w.log->tau[w.start], w.steps, w.log->dt, &raw);
-    res.resize(static_cast<std::size_t>(f.num_residuals()));
-    f(block, w.state.data(), res.data());
-    starts.push_back(e[0].size());
-    for (int k = 1; k <= w.steps; ++k) {  // sample 0 is the start state itself
-      for (int ch = 0; ch < kNumFitChannels; ++ch)
-        e[ch].push_back(res[static_cast<std::size_t>(k * kNumFitChannels + ch)]);
-    }
-  }
-  starts.push_back(e[0].size());
+  const auto& e = raw.e;
+  const std::vector<std::size_t>& starts = raw.starts;
   ModelAdequacy out;
   out.computed = true;
   const double n = static_cast<double>(e[0].size());
   for (int ch = 0; ch < kNumFitChannels; ++ch) {
-    double sum = 0, sum_sq = 0;
-    for (double d : e[ch]) {
-      sum += d;
-      sum_sq += d * d;
-    }
-    (*residual_rms)[ch] = std::sqrt(sum_sq / n);
-    out.rms_over_sigma[ch] = (*residual_rms)[ch] * weighted.inv_sigma[ch];
+    out.rms_over_sigma[ch] = raw.Rms(ch) * weighted.inv_sigma[ch];
+    double sum = 0;
+    for (double d : e[ch]) sum += d;
     const double mean = sum / n;
     double c0 = 0;
     for (double d : e[ch]) c0 += (d - mean) * (d - mean);
@@ -274,12 +258,12 @@ ModelAdequacy Adequacy(const std::vector<Window>& windows,
     for (double& d : dev) d = std::abs(d - median);
     std::nth_element(dev.begin(), mid, dev.end());
     out.robust_over_sigma[ch] = 1.4826 * *mid * weighted.inv_sigma[ch];
-    if (!(out.robust_over_sigma[ch] <= out.worst_rms_over_sigma)) {
-      out.worst_rms_over_sigma = out.robust_over_sigma[ch];
+    if (!(out.robust_over_sigma[ch] <= out.worst_spread_over_sigma)) {
+      out.worst_spread_over_sigma = out.robust_over_sigma[ch];
       out.worst_channel = kFitChannelNames[ch];
     }
   }
-  out.adequate = out.worst_rms_over_sigma <= rms_ratio_limit;
+  out.adequate = out.worst_spread_over_sigma <= rms_ratio_limit;
   return out;
 }
 
@@ -299,7 +283,7 @@ std::string Advice(const FitResult& r, const FitOptions& options) {
   }
   if (r.model.computed && !r.model.adequate) {
     char ratio[32];
-    std::snprintf(ratio, sizeof(ratio), "%.3g", r.model.worst_rms_over_sigma);
+    std::snprintf(ratio, sizeof(ratio), "%.3g", r.model.worst_spread_over_sigma);
     out += "model structure inadequate: the residuals' robust spread stays at " + std::string(ratio) + " sigma in " +
            r.model.worst_channel + " (limit " + FormatNumber(options.inadequate_rms_ratio) +
            "); the vehicle has dynamics this model leaves out (lift or coupling terms, actuator lag, a current), or "
@@ -714,7 +698,9 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
                  initial.W,
                  options,
                  &out);
-  out.model = Adequacy(windows, block.data(), settings, options.inadequate_rms_ratio, &out.residual_rms);
+  const RawResiduals raw = RawResidualsOf(windows, block.data(), settings);
+  for (int ch = 0; ch < kNumFitChannels; ++ch) out.residual_rms[ch] = raw.Rms(ch);
+  out.model = Adequacy(raw, settings, options.inadequate_rms_ratio);
   out.advice = Advice(out, options);
   return out;
 }
@@ -744,12 +730,8 @@ PredictionError PredictLog(const IdentLog& log, const VehicleParams& vehicle, do
   const std::vector<IdentLog> one = {log};
   const std::vector<Window> windows = MakeWindows(one, window_s);
   const std::array<double, kNumFitParams> block = ToBlock(FitVector(vehicle));
-  std::array<double, kNumFitChannels> wsq{};
-  long count = 0;
-  AccumulateRaw(windows, block.data(), s, &wsq, &count);
-  for (int ch = 0; ch < kNumFitChannels; ++ch) {
-    out.window_rms[ch] = count > 0 ? std::sqrt(wsq[ch] / static_cast<double>(count)) : NAN;
-  }
+  const RawResiduals raw = RawResidualsOf(windows, block.data(), s);
+  for (int ch = 0; ch < kNumFitChannels; ++ch) out.window_rms[ch] = raw.Rms(ch);
   return out;
 }
 

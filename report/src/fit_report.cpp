@@ -81,7 +81,7 @@ Json ModelJson(const FitResult& res, double limit) {
         Json("\"model structure inadequate\" when the residuals' robust spread (1.4826 x median absolute "
              "deviation) over the configured sigma exceeds inadequate_rms_ratio in any channel")},
        {"inadequate_rms_ratio", Json(limit)},
-       {"worst_rms_over_sigma", m.computed ? Json(m.worst_rms_over_sigma) : Json()},
+       {"worst_spread_over_sigma", m.computed ? Json(m.worst_spread_over_sigma) : Json()},
        {"worst_channel", Json(m.worst_channel)},
        {"residual_rms_over_sigma", channels(m.rms_over_sigma)},
        {"residual_robust_spread_over_sigma", channels(m.robust_over_sigma)},
@@ -183,7 +183,7 @@ std::string FitSummaryText(const FitResult& res, const FitReportInputs& in) {
                   "model: %s (worst residual spread %.3g sigma in %s; limit %.3g); residuals white (Ljung-Box Q(%d) <= "
                   "%.2f):",
                   ModelVerdict(res.model),
-                  res.model.worst_rms_over_sigma,
+                  res.model.worst_spread_over_sigma,
                   res.model.worst_channel.c_str(),
                   in.options.inadequate_rms_ratio,
                   fitter::ModelAdequacy::kLjungBoxLags,

@@ -242,10 +242,11 @@ TEST(FitTest, HoldingAWrongBuoyancyOffsetLeavesResidualsAboveTheNoise) {
   FitOptions held;
   held.fixed = {"w_minus_b"};
   const FitResult r = FitVehicle({log}, ScaledStart(VehicleParams{}, 1.2), held);
-  EXPECT_FALSE(r.model.adequate) << "worst " << r.model.worst_rms_over_sigma << " in " << r.model.worst_channel;
+  EXPECT_FALSE(r.model.adequate) << "worst " << r.model.worst_spread_over_sigma << " in " << r.model.worst_channel;
   EXPECT_NE(r.advice.find("model structure inadequate"), std::string::npos) << r.advice;
   const FitResult free = FitVehicle({log}, ScaledStart(VehicleParams{}, 1.2), FitOptions{});
-  EXPECT_TRUE(free.model.adequate) << "worst " << free.model.worst_rms_over_sigma << " in " << free.model.worst_channel;
+  EXPECT_TRUE(free.model.adequate) << "worst " << free.model.worst_spread_over_sigma << " in "
+                                   << free.model.worst_channel;
 }
 
 // The scaled start moves the hydrodynamic coefficients only: W, B, z_G and z_B are weighed and
@@ -281,14 +282,16 @@ TEST(FitTest, FlagsModelStructureInadequateOnlyWhenTheLogHasTermsTheFitLeavesOut
   const FitResult bad = FitVehicle(
       {SyntheticLog(ShortManoeuvre(30.0), noise, "lifted", lifted)}, ScaledStart(VehicleParams{}, 1.2), FitOptions{});
   ASSERT_FALSE(bad.failed);
-  EXPECT_FALSE(bad.model.adequate) << "worst " << bad.model.worst_rms_over_sigma << " in " << bad.model.worst_channel;
-  EXPECT_GT(bad.model.worst_rms_over_sigma, FitOptions{}.inadequate_rms_ratio);
+  EXPECT_FALSE(bad.model.adequate) << "worst " << bad.model.worst_spread_over_sigma << " in "
+                                   << bad.model.worst_channel;
+  EXPECT_GT(bad.model.worst_spread_over_sigma, FitOptions{}.inadequate_rms_ratio);
   EXPECT_NE(bad.advice.find("model structure inadequate"), std::string::npos);
 
   const FitResult good =
       FitVehicle({SyntheticLog(ShortManoeuvre(30.0), noise, "plain")}, ScaledStart(VehicleParams{}, 1.2), FitOptions{});
   ASSERT_TRUE(good.converged) << good.solver_brief;
-  EXPECT_TRUE(good.model.adequate) << "worst " << good.model.worst_rms_over_sigma << " in " << good.model.worst_channel;
+  EXPECT_TRUE(good.model.adequate) << "worst " << good.model.worst_spread_over_sigma << " in "
+                                   << good.model.worst_channel;
   EXPECT_TRUE(good.advice.empty()) << good.advice;
   for (int ch = 0; ch < kNumFitChannels; ++ch) {
     // white noise at the configured sigma: rms / sigma near 1, lag-1 autocorrelation near 0
@@ -305,7 +308,7 @@ TEST(FitTest, OutliersDoNotMakeAMatchingModelLookInadequate) {
                                  ScaledStart(VehicleParams{}, 1.2),
                                  FitOptions{});
   ASSERT_TRUE(r.converged) << r.solver_brief;
-  EXPECT_TRUE(r.model.adequate) << "worst " << r.model.worst_rms_over_sigma << " in " << r.model.worst_channel;
+  EXPECT_TRUE(r.model.adequate) << "worst " << r.model.worst_spread_over_sigma << " in " << r.model.worst_channel;
   double worst_raw = 0;
   for (double v : r.model.rms_over_sigma) worst_raw = std::max(worst_raw, v);
   EXPECT_GT(worst_raw, FitOptions{}.inadequate_rms_ratio);

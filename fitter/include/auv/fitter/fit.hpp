@@ -44,9 +44,9 @@ struct ModelAdequacy {
   std::array<double, kNumFitChannels> lag1_autocorrelation{};
   std::array<double, kNumFitChannels> ljung_box_q{};
   std::array<bool, kNumFitChannels> white{};  // ljung_box_q <= kLjungBoxCritical
-  double worst_rms_over_sigma{0};             // the largest robust_over_sigma
+  double worst_spread_over_sigma{0};          // the largest robust_over_sigma
   std::string worst_channel;
-  bool adequate{false};  // worst_rms_over_sigma <= the limit
+  bool adequate{false};  // worst_spread_over_sigma <= the limit
   bool computed{false};  // false when the fit failed
 };
 
