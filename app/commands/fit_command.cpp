@@ -56,7 +56,11 @@ int Run(const FitArgs& a) {
   const FitResult res = FitVehicle(logs, initial, opt);
   PredictionError val;
   const bool validate = !a.validate.empty() && !res.failed;
-  if (validate) val = PredictLog(LoadIdentLog(a.validate, 2), res.vehicle, opt.window_s);
+  if (validate) {
+    const std::vector<double> actuators = ActuatorEstimates(res);
+    val = PredictLog(
+        LoadIdentLog(a.validate, 2), res.vehicle, opt.window_s, opt.fit_actuators ? &actuators : nullptr);
+  }
 
   report::FitReportInputs in;
   in.logs = a.logs;
@@ -106,8 +110,8 @@ Command AddFitCommand(CLI::App& app) {
               "vehicle, with a note on stderr)")
       .Option("--initial-factor",
               &a->initial_factor,
-              "Scale the start's masses, inertias and drag by this factor (> 0; default 1; W, B, z_G, z_B "
-              "unscaled)")
+              "Scale the start's masses, inertias, drag and extended terms by this factor (> 0; default 1; "
+              "W, B, z_G, z_B, x_G, x_B unscaled)")
       .Option("--validate", &a->validate, "Held-out CSV log: report the fitted model's prediction error on it")
       .Option("--threads", &a->threads, "Threads for the Jacobian (an integer in [1, 64]; overrides the config)")
       .Flag("--verbose", &a->verbose, "Let Ceres, glog and CHOLMOD print their messages (silent by default)");

@@ -111,6 +111,7 @@ DynamicsCoefficients<double> CoefficientsOf(const VehicleParams& p) {
   c.m_xg = m_xg;
   c.coupled_vr = c.M26 != 0.0 || c.M62 != 0.0;
   c.coupled_wq = c.M35 != 0.0 || c.M53 != 0.0;
+  PrepareExtended(&c);
   return c;
 }
 

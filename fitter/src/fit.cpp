@@ -11,6 +11,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
+#include <type_traits>
 
 #include "auv/angles.hpp"
 #include "auv/integrator.hpp"
@@ -38,11 +40,44 @@ struct ResidualSettings {
   FitOptions::Loss loss{FitOptions::Loss::kNone};
   double scale{1.0};  // robust-loss scale (in residual units, i.e. sigmas)
   double pitch_munk_sign{1.0};
+  FitLayout layout;          // which parameters the block holds
+  double m_xg{0};            // kg m, the initial vehicle's m x_G (extended model)
+  double restoring_x{0};     // N m, its x_G W - x_B B (extended model)
 };
 
-// the Ceres block: [m11, m22 - m11, m33 - m11, m55, m66, Xu, Xuu, Yv, Yvv, Zw, Zww, Mq, Mqq, Nr, Nrr, restoring],
-// so that m22, m33 > m11 are lower bounds
-template <typename T>
+// the Ceres block: [m11, m22 - m11, m33 - m11, m55, m66, Xu, Xuu, Yv, Yvv, Zw, Zww, Mq, Mqq, Nr, Nrr, restoring,
+// w_minus_b], so that m22, m33 > m11 are lower bounds; then the extended terms and the time
+// actuators' parameters when the layout has them (FitLayout)
+// the layouts by their block sizes (each size is one layout)
+constexpr int kPaperSize = kNumFitParams;
+constexpr int kActuatedSize = kNumFitParams + kNumActuatorFitParams;
+constexpr int kExtendedSize = kNumFitParams + kNumExtendedFitParams;
+constexpr int kExtendedActuatedSize = kNumFitParams + kNumExtendedFitParams + kNumActuatorFitParams;
+constexpr bool HasExtended(int np) { return np == kExtendedSize || np == kExtendedActuatedSize; }
+constexpr bool HasActuators(int np) { return np == kActuatedSize || np == kExtendedActuatedSize; }
+
+// calls f(std::integral_constant<int, NP>()) with NP the layout's block size (autodiff needs it at
+// compile time)
+template <class F>
+void ForBlockSize(const FitLayout& layout, F&& f) {
+  switch (layout.size()) {
+    case kPaperSize:
+      f(std::integral_constant<int, kPaperSize>());
+      return;
+    case kActuatedSize:
+      f(std::integral_constant<int, kActuatedSize>());
+      return;
+    case kExtendedSize:
+      f(std::integral_constant<int, kExtendedSize>());
+      return;
+    case kExtendedActuatedSize:
+      f(std::integral_constant<int, kExtendedActuatedSize>());
+      return;
+  }
+  throw std::logic_error("fit: no model block of " + std::to_string(layout.size()) + " parameters");
+}
+
+template <int NP, typename T>
 DynamicsCoefficients<T> Coefficients(const T* p, const ResidualSettings& s) {
   DynamicsCoefficients<T> c;
   c.m11 = p[0];
@@ -64,22 +99,58 @@ DynamicsCoefficients<T> Coefficients(const T* p, const ResidualSettings& s) {
   c.w_minus_b = p[kFitBuoyancy];
   c.surge_buoyancy = true;  // with W - B free, the buoyancy's surge component -(W - B) sin(theta) too
   c.pitch_munk_sign = s.pitch_munk_sign;
+  // the fins' side forces need the extended model's rows (with every extended term zero, they are
+  // the paper model's with the buoyancy's surge component, which this fit always has)
+  if constexpr (HasActuators(NP)) {
+    c.extended = true;
+    c.restoring_x = T(s.restoring_x);
+    c.m_xg = T(s.m_xg);
+  }
+  if constexpr (HasExtended(NP)) {
+    // the extended model: M nu_dot = ... with the 2x2 sway-yaw and heave-pitch blocks inverted
+    const T* e = p + s.layout.extended_offset();
+    c.extended = true;
+    c.coupled_vr = true;
+    c.coupled_wq = true;
+    c.M26 = s.m_xg - e[0];
+    c.M62 = s.m_xg - e[1];
+    c.M35 = -s.m_xg - e[2];
+    c.M53 = -s.m_xg - e[3];
+    c.Yr = e[4];
+    c.Nv = e[5];
+    c.Zq = e[6];
+    c.Mw = e[7];
+    c.Yuv = e[8];
+    c.Yur = e[9];
+    c.Zuw = e[10];
+    c.Zuq = e[11];
+    c.Muw = e[12];
+    c.Muq = e[13];
+    c.Nuv = e[14];
+    c.Nur = e[15];
+    c.restoring_x = T(s.restoring_x);
+    c.m_xg = T(s.m_xg);
+  }
+  if (c.extended) PrepareExtended(&c);
   return c;
 }
 
 // the lower bound of the bounded block entries: masses, inertias, drag, m22 - m11 and m33 - m11
 constexpr double kBlockLowerBound = 1e-6;
 
-std::array<double, kNumFitParams> ToBlock(const std::array<double, kNumFitParams>& phys) {
-  std::array<double, kNumFitParams> b = phys;
+// whether block entry i has the lower bound kBlockLowerBound: masses, inertias, drag, the two
+// mass differences, the time constants (the restoring, buoyancy, extended terms and side forces are signed)
+bool Bounded(int i, const FitLayout& layout) { return i < kFitRestoring || layout.IsTimeConstant(i); }
+
+std::vector<double> ToBlock(const std::vector<double>& phys) {
+  std::vector<double> b = phys;
   b[1] = phys[1] - phys[0];
   b[2] = phys[2] - phys[0];
   return b;
 }
 
-std::array<double, kNumFitParams> FromBlock(const double* b) {
-  std::array<double, kNumFitParams> phys;
-  std::copy(b, b + kNumFitParams, phys.begin());
+std::vector<double> FromBlock(const std::vector<double>& b) {
+  std::vector<double> phys = b;
   phys[1] = b[0] + b[1];
   phys[2] = b[0] + b[2];
   return phys;
@@ -91,6 +162,38 @@ void ModelStep(const DynamicsCoefficients<T>& c, const double* tau, double h, T*
   static const double kNoCurrent[3] = {0.0, 0.0, 0.0};
   const double force[5] = {tau[0], 0.0, 0.0, tau[1], tau[2]};  // the logged X, M, N; no side forces
   const auto f = [&c, &force](double, const T* xs, T* xdot) { CalcVehicleDerivatives(c, xs, force, kNoCurrent, xdot); };
+  T k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize], tmp[kStateSize];
+  auv::Rk4Step<T, kStateSize>(f, 0.0, h, x, k1, k2, k3, k4, tmp);
+}
+
+// one RK4 step with the applied input a (X, M, N) following the held command `cmd` by a
+// first-order lag of time constant tc per channel, in closed form at the stages' times:
+// a(s) = cmd + (a(0) - cmd) exp(-s / tc); the fins' heave and sway forces are side[0] M and
+// side[1] N; a is advanced to the step's end
+template <typename T>
+void LaggedModelStep(
+    const DynamicsCoefficients<T>& c, const double* cmd, const T* tc, const T* side, double h, T* a, T* x) {
+  using std::exp;
+  const T zero(0.0);
+  const T no_current[3] = {zero, zero, zero};
+  T f0[5], f_half[5], f_end[5];
+  const int channel[3] = {0, 3, 4};  // X, M, N in the body force
+  for (int i = 0; i < 3; ++i) {
+    const T decay_half = exp(-0.5 * h / tc[i]);
+    const T gap = a[i] - cmd[i];
+    f0[channel[i]] = a[i];
+    f_half[channel[i]] = cmd[i] + gap * decay_half;
+    f_end[channel[i]] = cmd[i] + gap * decay_half * decay_half;
+    a[i] = f_end[channel[i]];
+  }
+  for (T* f : {f0, f_half, f_end}) {
+    f[1] = side[1] * f[4];  // Y = (Y_delta / N_delta) N
+    f[2] = side[0] * f[3];  // Z = (Z_delta / M_delta) M
+  }
+  const auto f = [&](double s, const T* xs, T* xdot) {
+    const T* force = s < 0.25 * h ? f0 : (s < 0.75 * h ? f_half : f_end);
+    CalcVehicleDerivatives(c, xs, force, no_current, xdot);
+  };
   T k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize], tmp[kStateSize];
   auv::Rk4Step<T, kStateSize>(f, 0.0, h, x, k1, k2, k3, k4, tmp);
 }
@@ -123,21 +226,34 @@ T Robustify(const T& r, FitOptions::Loss loss, double c) {
 }
 
 // residuals of one shooting window: samples 0..steps of the window, 7 channels each; sample 0
-// compares the start state with the log (zero when anchored)
+// compares the start state with the log (zero when anchored). With the lags in the layout, the
+// model is driven by the commands `cmd` through the lags, started at the applied input tau[0]
+// (fit_actuators).
+template <int NP>
 class WindowResidual {
  public:
-  WindowResidual(const State* x, const Input* tau, int steps, double h, const ResidualSettings* s)
-      : x_(x), tau_(tau), steps_(steps), h_(h), s_(s) {}
+  WindowResidual(const State* x, const Input* tau, const Input* cmd, int steps, double h, const ResidualSettings* s)
+      : x_(x), tau_(tau), cmd_(cmd), steps_(steps), h_(h), s_(s) {}
 
   int num_residuals() const { return (steps_ + 1) * kNumFitChannels; }
 
   template <typename T>
   bool operator()(const T* p, const T* start, T* res) const {
-    const DynamicsCoefficients<T> c = Coefficients(p, *s_);
+    const DynamicsCoefficients<T> c = Coefficients<NP>(p, *s_);
     T x[10];
     for (int i = 0; i < kFirstChannel; ++i) x[i] = T(x_[0][i]);
     for (int i = 0; i < kStartSize; ++i) x[kFirstChannel + i] = start[i];
     Emit(0, x, res);
+    if constexpr (HasActuators(NP)) {
+      const T* tc = p + FitLayout{HasExtended(NP), true}.actuator_offset();
+      const T* side = tc + kNumTimeConstants;
+      T a[3] = {T(tau_[0][0]), T(tau_[0][1]), T(tau_[0][2])};
+      for (int k = 0; k < steps_; ++k) {
+        LaggedModelStep(c, cmd_[k].data(), tc, side, h_, a, x);
+        Emit(k + 1, x, res);
+      }
+      return true;
+    }
     for (int k = 0; k < steps_; ++k) {
       ModelStep(c, tau_[k].data(), h_, x);
       Emit(k + 1, x, res);
@@ -157,6 +273,7 @@ class WindowResidual {
 
   const State* x_;
   const Input* tau_;
+  const Input* cmd_;  // commanded inputs (fit_actuators only)
   int steps_;
   double h_;
   const ResidualSettings* s_;
@@ -168,6 +285,12 @@ struct Window {
   int steps;
   std::array<double, kStartSize> state;  // Ceres block
 };
+
+template <int NP>
+WindowResidual<NP>* NewResidual(const Window& w, const ResidualSettings* s) {
+  const Input* cmd = HasActuators(NP) ? &w.log->tau_cmd[w.start] : nullptr;
+  return new WindowResidual<NP>(&w.log->x[w.start], &w.log->tau[w.start], cmd, w.steps, w.log->dt, s);
+}
 
 int WindowSteps(const IdentLog& log, double window_s) {
   return static_cast<int>(std::max(1L, std::lround(window_s / log.dt)));
@@ -207,9 +330,11 @@ RawResiduals RawResidualsOf(const std::vector<Window>& windows, const double* bl
   RawResiduals out;
   std::vector<double> res;
   for (const Window& w : windows) {
-    const WindowResidual f(&w.log->x[w.start], &w.log->tau[w.start], w.steps, w.log->dt, &raw);
-    res.resize(static_cast<std::size_t>(f.num_residuals()));
-    f(block, w.state.data(), res.data());
+    ForBlockSize(raw.layout, [&](auto np) {
+      const std::unique_ptr<WindowResidual<decltype(np)::value>> f(NewResidual<decltype(np)::value>(w, &raw));
+      res.resize(static_cast<std::size_t>(f->num_residuals()));
+      (*f)(block, w.state.data(), res.data());
+    });
     out.starts.push_back(out.e[0].size());
     for (int k = 1; k <= w.steps; ++k) {
       for (int ch = 0; ch < kNumFitChannels; ++ch)
@@ -290,8 +415,26 @@ std::string Advice(const FitResult& r, const FitOptions& options) {
            "the configured sigmas understate the sensors' noise. The parameters absorb the missing terms: do not "
            "trust their values or standard errors. ";
   }
+  if (r.model.computed && r.model.adequate) {
+    // correlation matters where the residuals are at the noise level (a noise-free log's residuals
+    // are integration error: correlated, and negligible)
+    int correlated = 0;
+    for (int ch = 0; ch < kNumFitChannels; ++ch) {
+      correlated += !r.model.white[ch] && r.model.robust_over_sigma[ch] >= 0.5 ? 1 : 0;
+    }
+    if (2 * correlated > kNumFitChannels) {
+      out += "the residuals are at the noise level but correlated in " + std::to_string(correlated) + " of " +
+             std::to_string(kNumFitChannels) +
+             " channels (Ljung-Box): the model may still leave out dynamics; compare with model \"extended\" or "
+             "fit_actuators, and judge the parameters by a held-out log (--validate). ";
+    }
+  }
   for (const ParameterEstimate& p : r.parameters) {
-    if (p.at_bound) {
+    if (p.at_bound && p.name.find("time_constant") != std::string::npos) {
+      out += p.name +
+             " ended at its bound (0 s): the log shows no lag in that channel, or one shorter than its sample "
+             "period; fix it (\"fixed\") or log faster. ";
+    } else if (p.at_bound) {
       out += p.name +
              " ended at its bound: the data push it past physical values (a sign of missing terms) or do not "
              "excite it; fix it from another source. ";
@@ -301,45 +444,45 @@ std::string Advice(const FitResult& r, const FitOptions& options) {
   return out;
 }
 
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 // covariance (J^T J)^+ of the model block from every window's Jacobian, the window start states
 // eliminated by the Schur complement when they are free; parameters with a component along a null
 // direction get an infinite variance and are listed in `unidentifiable`
-Eigen::Matrix<double, kNumFitParams, kNumFitParams, Eigen::RowMajor> SchurCovariance(
-    const std::vector<Window>& windows,
-    const std::vector<const ceres::CostFunction*>& costs,
-    const double* block,
-    const std::array<bool, kNumFitParams>& fixed,
-    FitOptions::Anchor anchor,
-    int threads,
-    std::vector<int>* unidentifiable) {
-  using Mat16 = Eigen::Matrix<double, kNumFitParams, kNumFitParams>;
+RowMatrix SchurCovariance(const std::vector<Window>& windows,
+                          const std::vector<const ceres::CostFunction*>& costs,
+                          const double* block,
+                          const std::vector<bool>& fixed,
+                          FitOptions::Anchor anchor,
+                          int threads,
+                          std::vector<int>* unidentifiable) {
+  const auto np = static_cast<Eigen::Index>(fixed.size());
   // each window's share of the reduced information J_p^T J_p - J_p^T J_e (J_e^T J_e)^-1 J_e^T J_p,
   // on `threads` threads, summed in window order (the same sum for any thread count)
-  std::vector<Mat16> share(windows.size());
+  std::vector<Eigen::MatrixXd> share(windows.size());
   ParallelFor(static_cast<int>(windows.size()), threads, [&](int k) {
     const int m = costs[static_cast<std::size_t>(k)]->num_residuals();
-    std::vector<double> res(static_cast<std::size_t>(m)), jp(static_cast<std::size_t>(m) * kNumFitParams),
+    std::vector<double> res(static_cast<std::size_t>(m)), jp(static_cast<std::size_t>(m * np)),
         je(static_cast<std::size_t>(m) * kStartSize);
     const double* params[2] = {block, windows[static_cast<std::size_t>(k)].state.data()};
     double* jac[2] = {jp.data(), je.data()};
     costs[static_cast<std::size_t>(k)]->Evaluate(params, res.data(), jac);
-    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kNumFitParams, Eigen::RowMajor>> Jp(
-        jp.data(), m, kNumFitParams);
+    const Eigen::Map<const RowMatrix> Jp(jp.data(), m, np);
     const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kStartSize, Eigen::RowMajor>> Je(
         je.data(), m, kStartSize);
-    Mat16& info = share[static_cast<std::size_t>(k)];
+    Eigen::MatrixXd& info = share[static_cast<std::size_t>(k)];
     info = Jp.transpose() * Jp;
     if (anchor == FitOptions::Anchor::kFree) {
-      const Eigen::Matrix<double, kNumFitParams, kStartSize> Hpe = Jp.transpose() * Je;
+      const Eigen::Matrix<double, Eigen::Dynamic, kStartSize> Hpe = Jp.transpose() * Je;
       const Eigen::Matrix<double, kStartSize, kStartSize> Hee = Je.transpose() * Je;
       info -= Hpe * Hee.ldlt().solve(Hpe.transpose());
     }
   });
-  Mat16 info = Mat16::Zero();
-  for (const Mat16& w : share) info += w;
+  Eigen::MatrixXd info = Eigen::MatrixXd::Zero(np, np);
+  for (const Eigen::MatrixXd& w : share) info += w;
   std::vector<int> free_idx;
-  for (int i = 0; i < kNumFitParams; ++i) {
-    if (!fixed[i]) free_idx.push_back(i);
+  for (int i = 0; i < np; ++i) {
+    if (!fixed[static_cast<std::size_t>(i)]) free_idx.push_back(i);
   }
   const auto n = static_cast<Eigen::Index>(free_idx.size());
   Eigen::MatrixXd f(n, n);
@@ -358,8 +501,7 @@ Eigen::Matrix<double, kNumFitParams, kNumFitParams, Eigen::RowMajor> SchurCovari
       null_weight += v.cwiseAbs2();
     }
   }
-  Eigen::Matrix<double, kNumFitParams, kNumFitParams, Eigen::RowMajor> cov;
-  cov.setZero();
+  RowMatrix cov = RowMatrix::Zero(np, np);
   for (Eigen::Index a = 0; a < n; ++a) {
     for (Eigen::Index b = 0; b < n; ++b) cov(free_idx[a], free_idx[b]) = cf(a, b);
   }
@@ -378,10 +520,9 @@ Eigen::Matrix<double, kNumFitParams, kNumFitParams, Eigen::RowMajor> SchurCovari
 
 namespace {
 
-// the fixed-parameter mask, after checking the options and that every log holds a window
-std::array<bool, kNumFitParams> CheckInputs(const std::vector<IdentLog>& logs,
-                                            const VehicleParams& initial,
-                                            const FitOptions& options) {
+// the fixed-parameter mask (layout order), after checking the options and that every log holds a
+// window (and, to fit the actuators, the commanded input)
+std::vector<bool> CheckInputs(const std::vector<IdentLog>& logs, const VehicleParams& initial, const FitOptions& options) {
   options.Validate();
   initial.Validate();
   if (logs.empty()) throw ConfigError("", "", "", "fit: no logs given");
@@ -399,17 +540,25 @@ std::array<bool, kNumFitParams> CheckInputs(const std::vector<IdentLog>& logs,
                         "too short to fit: a log must hold at least one window of " + FormatNumber(options.window_s) +
                             " s plus one sample");
     }
+    if (options.fit_actuators && log.tau_cmd.empty()) {
+      throw ConfigError(log.name,
+                        "row header, column tau_cmd1",
+                        "",
+                        "fit_actuators needs the commanded input (columns tau_cmd1..3, as `auvtune run --log` writes them "
+                        "with actuators on) beside the applied tau1..3");
+    }
   }
-  std::array<bool, kNumFitParams> fixed{};
+  const std::vector<std::string> names = options.layout().names();
+  std::vector<bool> fixed(names.size(), false);
   for (const std::string& f : options.fixed) {
-    for (int i = 0; i < kNumFitParams; ++i) {
-      if (f == kFitParamNames[i]) fixed[i] = true;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (f == names[i]) fixed[i] = true;
     }
   }
   return fixed;
 }
 
-// residual weights (1 / sigma per channel), robust loss, and the terms the fit holds fixed
+// residual weights (1 / sigma per channel), robust loss, the layout and the terms the fit holds fixed
 ResidualSettings SettingsOf(const VehicleParams& initial, const FitOptions& options) {
   ResidualSettings settings;
   const double att = DegToRad(options.attitude_sigma_deg);
@@ -422,43 +571,56 @@ ResidualSettings SettingsOf(const VehicleParams& initial, const FitOptions& opti
                         1.0 / options.rate_sigma};
   settings.loss = options.loss;
   settings.scale = options.loss_scale;
-  settings.pitch_munk_sign = CoefficientsOf(initial).pitch_munk_sign;
+  const DynamicsCoefficients<double> c = CoefficientsOf(initial);
+  settings.pitch_munk_sign = c.pitch_munk_sign;
+  settings.layout = options.layout();
+  settings.m_xg = c.m_xg;
+  settings.restoring_x = c.restoring_x;
   return settings;
+}
+
+// the window's cost with the model block's size known at compile time (autodiff)
+template <int NP>
+const ceres::CostFunction* AddWindow(Window* w, const ResidualSettings& settings, double* block, ceres::Problem* problem) {
+  WindowResidual<NP>* functor = NewResidual<NP>(*w, &settings);
+  auto* cost = new ceres::AutoDiffCostFunction<WindowResidual<NP>, ceres::DYNAMIC, NP, kStartSize>(
+      functor, functor->num_residuals());
+  problem->AddResidualBlock(cost, nullptr, block, w->state.data());
+  return cost;
 }
 
 // the output-error problem: one residual block per window, bounds on the free entries of the
 // model block, the fixed entries held by a subset manifold; returns the number of free entries
 int BuildProblem(std::vector<Window>* windows,
                  const ResidualSettings& settings,
-                 const std::array<bool, kNumFitParams>& fixed,
+                 const std::vector<bool>& fixed,
                  FitOptions::Anchor anchor,
-                 std::array<double, kNumFitParams>* block,
+                 std::vector<double>* block,
                  ceres::Problem* problem,
                  std::vector<const ceres::CostFunction*>* costs) {
-  problem->AddParameterBlock(block->data(), kNumFitParams);
+  const int np = static_cast<int>(block->size());
+  problem->AddParameterBlock(block->data(), np);
   for (Window& w : *windows) {
-    auto* functor = new WindowResidual(&w.log->x[w.start], &w.log->tau[w.start], w.steps, w.log->dt, &settings);
-    auto* cost = new ceres::AutoDiffCostFunction<WindowResidual, ceres::DYNAMIC, kNumFitParams, kStartSize>(
-        functor, functor->num_residuals());
-    problem->AddResidualBlock(cost, nullptr, block->data(), w.state.data());
-    costs->push_back(cost);
+    ForBlockSize(settings.layout, [&](auto size) {
+      costs->push_back(AddWindow<decltype(size)::value>(&w, settings, block->data(), problem));
+    });
     if (anchor == FitOptions::Anchor::kLog) problem->SetParameterBlockConstant(w.state.data());
   }
-  // masses, inertias and drag positive; m22 - m11, m33 - m11 positive; restoring free
-  for (int i = 0; i < kFitRestoring; ++i) {
-    if (fixed[i]) continue;
-    (*block)[i] = std::max((*block)[i], 2.0 * kBlockLowerBound);
+  // masses, inertias, drag, m22 - m11, m33 - m11 and time constants positive; the rest signed
+  for (int i = 0; i < np; ++i) {
+    if (fixed[static_cast<std::size_t>(i)] || !Bounded(i, settings.layout)) continue;
+    (*block)[static_cast<std::size_t>(i)] = std::max((*block)[static_cast<std::size_t>(i)], 2.0 * kBlockLowerBound);
     problem->SetParameterLowerBound(block->data(), i, kBlockLowerBound);
   }
   std::vector<int> fixed_idx;
-  for (int i = 0; i < kNumFitParams; ++i) {
-    if (fixed[i]) fixed_idx.push_back(i);
+  for (int i = 0; i < np; ++i) {
+    if (fixed[static_cast<std::size_t>(i)]) fixed_idx.push_back(i);
   }
-  const int n_free = kNumFitParams - static_cast<int>(fixed_idx.size());
+  const int n_free = np - static_cast<int>(fixed_idx.size());
   if (n_free == 0) {
     problem->SetParameterBlockConstant(block->data());
-  } else if (n_free < kNumFitParams) {
-    problem->SetManifold(block->data(), new ceres::SubsetManifold(kNumFitParams, fixed_idx));
+  } else if (n_free < np) {
+    problem->SetManifold(block->data(), new ceres::SubsetManifold(np, fixed_idx));
   }
   return n_free;
 }
@@ -489,18 +651,19 @@ ceres::Solver::Options SolverOptions(const FitOptions& options,
   return sopt;
 }
 
+
 // the covariance of the model block (window states marginalised), unscaled; rank-deficient
 // problems fall back to the pseudo-inverse of the reduced information matrix
-Eigen::Matrix<double, kNumFitParams, kNumFitParams, Eigen::RowMajor> BlockCovariance(
-    const std::vector<Window>& windows,
-    const std::vector<const ceres::CostFunction*>& costs,
-    const std::array<bool, kNumFitParams>& fixed,
-    const FitOptions& options,
-    double* block,
-    ceres::Problem* problem,
-    FitResult* out) {
-  Eigen::Matrix<double, kNumFitParams, kNumFitParams, Eigen::RowMajor> cov_block;
-  cov_block.setConstant(NAN);
+RowMatrix BlockCovariance(const std::vector<Window>& windows,
+                          const std::vector<const ceres::CostFunction*>& costs,
+                          const std::vector<bool>& fixed,
+                          const std::vector<std::string>& names,
+                          const FitOptions& options,
+                          double* block,
+                          ceres::Problem* problem,
+                          FitResult* out) {
+  const auto np = static_cast<Eigen::Index>(fixed.size());
+  RowMatrix cov_block = RowMatrix::Constant(np, np, NAN);
   if (out->free_parameters == 0 || !options.covariance) {
     out->covariance_message =
         out->free_parameters > 0 ? "not requested (covariance: false)" : "every parameter is fixed";
@@ -521,35 +684,34 @@ Eigen::Matrix<double, kNumFitParams, kNumFitParams, Eigen::RowMajor> BlockCovari
   cov_block = SchurCovariance(windows, costs, block, fixed, options.anchor, options.threads, &unidentifiable);
   out->covariance_ok = true;
   if (unidentifiable.empty()) return cov_block;
-  std::string names;
-  for (int i : unidentifiable) names += (names.empty() ? "" : ", ") + std::string(kFitParamNames[i]);
+  std::string list;
+  for (int i : unidentifiable) list += (list.empty() ? "" : ", ") + names[static_cast<std::size_t>(i)];
   out->covariance_message =
       "the reduced information matrix is singular; standard errors from its pseudo-inverse; not identifiable "
       "from these logs: " +
-      names;
+      list;
   return cov_block;
 }
 
 // the covariance of the physical parameters (m22 = m11 + d22, m33 = m11 + d33), scaled by the
 // residual variance; unidentifiable entries get an infinite variance and NaN correlations
-Eigen::Matrix<double, kNumFitParams, kNumFitParams> PhysicalCovariance(
-    Eigen::Matrix<double, kNumFitParams, kNumFitParams, Eigen::RowMajor> cov_block, double sigma_scale) {
-  Eigen::Matrix<double, kNumFitParams, kNumFitParams> J =
-      Eigen::Matrix<double, kNumFitParams, kNumFitParams>::Identity();
+Eigen::MatrixXd PhysicalCovariance(RowMatrix cov_block, double sigma_scale) {
+  const Eigen::Index np = cov_block.rows();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Identity(np, np);
   J(1, 0) = 1.0;
   J(2, 0) = 1.0;
   // unidentifiable directions (infinite variance) are carried separately: inf * 0 would be NaN
-  std::array<bool, kNumFitParams> infinite{};
-  for (int i = 0; i < kNumFitParams; ++i) {
+  std::vector<bool> infinite(static_cast<std::size_t>(np), false);
+  for (Eigen::Index i = 0; i < np; ++i) {
     if (std::isinf(cov_block(i, i))) {
-      infinite[i] = true;
+      infinite[static_cast<std::size_t>(i)] = true;
       cov_block.row(i).setZero();
       cov_block.col(i).setZero();
     }
   }
-  Eigen::Matrix<double, kNumFitParams, kNumFitParams> cov = J * cov_block * J.transpose() * (sigma_scale * sigma_scale);
-  for (int i = 0; i < kNumFitParams; ++i) {
-    if (infinite[i] || ((i == 1 || i == 2) && infinite[0])) {
+  Eigen::MatrixXd cov = J * cov_block * J.transpose() * (sigma_scale * sigma_scale);
+  for (Eigen::Index i = 0; i < np; ++i) {
+    if (infinite[static_cast<std::size_t>(i)] || ((i == 1 || i == 2) && infinite[0])) {
       cov.row(i).setConstant(NAN);
       cov.col(i).setConstant(NAN);
       cov(i, i) = std::numeric_limits<double>::infinity();
@@ -559,23 +721,27 @@ Eigen::Matrix<double, kNumFitParams, kNumFitParams> PhysicalCovariance(
 }
 
 // estimates, standard errors, verdicts and correlations of every parameter
-void ParameterTable(const std::array<double, kNumFitParams>& init_phys,
-                    const std::array<double, kNumFitParams>& ee_phys,
-                    const std::array<double, kNumFitParams>& est,
-                    const std::array<bool, kNumFitParams>& fixed,
-                    const Eigen::Matrix<double, kNumFitParams, kNumFitParams>& cov,
-                    const double* block,
+void ParameterTable(const std::vector<double>& init_phys,
+                    const std::vector<double>& ee_phys,
+                    const std::vector<double>& est,
+                    const std::vector<bool>& fixed,
+                    const Eigen::MatrixXd& cov,
+                    const std::vector<double>& block,
                     double weight,
                     const FitOptions& options,
                     FitResult* out) {
-  out->correlation = Eigen::MatrixXd::Constant(kNumFitParams, kNumFitParams, NAN);
-  for (int i = 0; i < kNumFitParams; ++i) {
+  const std::vector<std::string> names = options.layout().names();
+  const FitLayout layout = options.layout();
+  const int np = static_cast<int>(names.size());
+  out->correlation = Eigen::MatrixXd::Constant(np, np, NAN);
+  for (int i = 0; i < np; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
     ParameterEstimate pe;
-    pe.name = kFitParamNames[i];
-    pe.initial = init_phys[i];
-    pe.equation_error = ee_phys[i];
-    pe.estimate = est[i];
-    pe.fixed = fixed[i];
+    pe.name = names[ui];
+    pe.initial = init_phys[ui];
+    pe.equation_error = ee_phys[ui];
+    pe.estimate = est[ui];
+    pe.fixed = fixed[ui];
     if (pe.fixed) {
       pe.std_error = 0.0;
     } else {
@@ -584,12 +750,13 @@ void ParameterTable(const std::array<double, kNumFitParams>& init_phys,
     // the buoyancy offset is zero on a trimmed vehicle: its standard error relative to the weight
     pe.relative_std_error = pe.std_error / (i == kFitBuoyancy ? weight : std::abs(pe.estimate));
     // the lower bound of the block entries (BuildProblem), with a margin for the solver's last step
-    pe.at_bound = !pe.fixed && i < kFitRestoring && block[i] <= 1.5 * kBlockLowerBound;
+    pe.at_bound = !pe.fixed && Bounded(i, layout) && block[ui] <= 1.5 * kBlockLowerBound;
     pe.well_determined = !pe.fixed && !pe.at_bound && std::isfinite(pe.relative_std_error) &&
                          pe.relative_std_error <= options.well_determined_rel_std;
     out->parameters.push_back(pe);
-    for (int j = 0; j < kNumFitParams; ++j) {
-      if (out->covariance_ok && !fixed[i] && !fixed[j] && std::isfinite(cov(i, i)) && std::isfinite(cov(j, j))) {
+    for (int j = 0; j < np; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      if (out->covariance_ok && !fixed[ui] && !fixed[uj] && std::isfinite(cov(i, i)) && std::isfinite(cov(j, j))) {
         out->correlation(i, j) = cov(i, j) / std::sqrt(cov(i, i) * cov(j, j));
       }
     }
@@ -608,20 +775,23 @@ class QuietSolver {
   int previous_;
 };
 
+
 // a fit that failed: the parameters are reported "not estimated" (no standard error, no
 // correlation, no residual), so nothing looks usable
-FitResult FailedFit(const std::array<double, kNumFitParams>& init_phys,
-                    const std::array<double, kNumFitParams>& ee_phys,
-                    const std::array<double, kNumFitParams>& est,
-                    const std::array<bool, kNumFitParams>& fixed,
+FitResult FailedFit(const std::vector<double>& init_phys,
+                    const std::vector<double>& ee_phys,
+                    const std::vector<double>& est,
+                    const std::vector<bool>& fixed,
+                    const std::vector<std::string>& names,
                     FitResult out) {
   out.covariance_ok = false;
   out.covariance_message = "not computed: the solver failed (" + out.termination + ")";
   out.sigma_scale = NAN;
-  out.correlation = Eigen::MatrixXd::Constant(kNumFitParams, kNumFitParams, NAN);
-  for (int i = 0; i < kNumFitParams; ++i) {
+  const auto np = static_cast<Eigen::Index>(names.size());
+  out.correlation = Eigen::MatrixXd::Constant(np, np, NAN);
+  for (std::size_t i = 0; i < names.size(); ++i) {
     ParameterEstimate pe;
-    pe.name = kFitParamNames[i];
+    pe.name = names[i];
     pe.initial = init_phys[i];
     pe.equation_error = ee_phys[i];
     pe.estimate = est[i];
@@ -638,17 +808,21 @@ FitResult FailedFit(const std::array<double, kNumFitParams>& init_phys,
 }  // namespace
 
 FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& initial, const FitOptions& options) {
-  const std::array<bool, kNumFitParams> fixed = CheckInputs(logs, initial, options);
+  const std::vector<bool> fixed = CheckInputs(logs, initial, options);
   const ResidualSettings settings = SettingsOf(initial, options);
+  const FitLayout layout = options.layout();
+  const std::vector<std::string> names = layout.names();
   std::vector<Window> windows = MakeWindows(logs, options.window_s);
 
   // equation-error pass, then the output-error problem
-  const std::array<double, kNumFitParams> init_phys = FitVector(initial);
-  const std::array<double, kNumFitParams> ee_phys =
+  const std::vector<double> init_phys = FitVector(initial, layout, options.initial_time_constant_s);
+  const std::vector<double> ee_phys =
       options.equation_error_init
-          ? internal::EquationErrorEstimate(logs, init_phys, fixed, settings.pitch_munk_sign, options.window_s)
+          ? internal::EquationErrorEstimate(
+                logs, init_phys, fixed, layout, settings.pitch_munk_sign, settings.m_xg, settings.restoring_x,
+                options.window_s)
           : init_phys;
-  std::array<double, kNumFitParams> block = ToBlock(ee_phys);
+  std::vector<double> block = ToBlock(ee_phys);
   ceres::Problem problem;
   std::vector<const ceres::CostFunction*> costs;
   FitResult out;
@@ -670,10 +844,10 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
   out.solver_time_s = summary.total_time_in_seconds;
   out.solver_brief = summary.BriefReport();
   out.failed = summary.termination_type == ceres::FAILURE || !std::isfinite(summary.final_cost);
-  const std::array<double, kNumFitParams> est = FromBlock(block.data());
-  out.vehicle = FromFitVector(est, initial);
+  const std::vector<double> est = FromBlock(block);
+  out.vehicle = FromFitVector(est, layout, initial);
   if (out.failed) {
-    out = FailedFit(init_phys, ee_phys, est, fixed, std::move(out));
+    out = FailedFit(init_phys, ee_phys, est, fixed, names, std::move(out));
     out.advice = Advice(out, options);
     return out;
   }
@@ -684,20 +858,13 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
       out.free_parameters + (options.anchor == FitOptions::Anchor::kFree ? kStartSize * out.windows : 0);
   const long redundancy = out.residuals - free_count;
   out.sigma_scale = redundancy > 0 ? std::sqrt(2.0 * summary.final_cost / static_cast<double>(redundancy)) : NAN;
-  const auto cov_block = [&] {
+  const RowMatrix cov_block = [&] {
     const QuietSolver quiet(!options.verbose);
-    return BlockCovariance(windows, costs, fixed, options, block.data(), &problem, &out);
+    return BlockCovariance(windows, costs, fixed, names, options, block.data(), &problem, &out);
   }();
   out.covariance_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
-  ParameterTable(init_phys,
-                 ee_phys,
-                 est,
-                 fixed,
-                 PhysicalCovariance(cov_block, out.sigma_scale),
-                 block.data(),
-                 initial.W,
-                 options,
-                 &out);
+  ParameterTable(
+      init_phys, ee_phys, est, fixed, PhysicalCovariance(cov_block, out.sigma_scale), block, initial.W, options, &out);
   const RawResiduals raw = RawResidualsOf(windows, block.data(), settings);
   for (int ch = 0; ch < kNumFitChannels; ++ch) out.residual_rms[ch] = raw.Rms(ch);
   out.model = Adequacy(raw, settings, options.inadequate_rms_ratio);
@@ -705,33 +872,65 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
   return out;
 }
 
-PredictionError PredictLog(const IdentLog& log, const VehicleParams& vehicle, double window_s) {
+PredictionError PredictLog(const IdentLog& log,
+                           const VehicleParams& vehicle,
+                           double window_s,
+                           const std::vector<double>* actuators) {
   PredictionError out;
   out.window_s = window_s;
   out.duration_s = log.duration();
-  // open loop over the whole log
-  const Plant plant(VehicleModel(vehicle), Current(CurrentParams{}));
-  Rk4Integrator rk4;
-  State x = log.x[0];
-  std::array<double, kNumFitChannels> sum_sq{};
-  for (std::size_t k = 1; k < log.rows(); ++k) {
-    rk4.Step(plant, log.t[k - 1], log.dt, log.tau[k - 1], &x);
-    for (int ch = 0; ch < kNumFitChannels; ++ch) {
-      double d = x[kFirstChannel + ch] - log.x[k][kFirstChannel + ch];
-      if (kFirstChannel + ch == kPsi) d -= 2.0 * M_PI * std::round(d / (2.0 * M_PI));
-      sum_sq[ch] += d * d;
-    }
+  // the model structure the vehicle has (and the actuators, when given)
+  FitOptions structure;
+  structure.model = vehicle.HasExtendedTerms() ? FitOptions::Model::kExtended : FitOptions::Model::kPaper;
+  structure.fit_actuators = actuators != nullptr;
+  if (actuators != nullptr && (actuators->size() != kNumActuatorFitParams || log.tau_cmd.empty())) {
+    throw ConfigError(log.name,
+                      "row header, column tau_cmd1",
+                      "",
+                      "validating a model with actuators needs a log with the commanded input (tau_cmd1..3)");
   }
-  const double n = static_cast<double>(std::max<std::size_t>(1, log.rows() - 1));
-  for (int ch = 0; ch < kNumFitChannels; ++ch) out.open_loop_rms[ch] = std::sqrt(sum_sq[ch] / n);
-  // re-anchored windows
-  ResidualSettings s;
-  s.pitch_munk_sign = CoefficientsOf(vehicle).pitch_munk_sign;
+  const ResidualSettings s = SettingsOf(vehicle, structure);
+  std::vector<double> block = ToBlock(FitVector(vehicle, structure.layout(), 0.0));
+  if (actuators != nullptr) std::copy(actuators->begin(), actuators->end(), block.end() - kNumActuatorFitParams);
   const std::vector<IdentLog> one = {log};
+  if (actuators == nullptr) {
+    // open loop over the whole log, by the simulator's plant
+    const Plant plant(VehicleModel(vehicle), Current(CurrentParams{}));
+    Rk4Integrator rk4;
+    State x = log.x[0];
+    std::array<double, kNumFitChannels> sum_sq{};
+    for (std::size_t k = 1; k < log.rows(); ++k) {
+      rk4.Step(plant, log.t[k - 1], log.dt, log.tau[k - 1], &x);
+      for (int ch = 0; ch < kNumFitChannels; ++ch) {
+        double d = x[kFirstChannel + ch] - log.x[k][kFirstChannel + ch];
+        if (kFirstChannel + ch == kPsi) d -= 2.0 * M_PI * std::round(d / (2.0 * M_PI));
+        sum_sq[ch] += d * d;
+      }
+    }
+    const double n = static_cast<double>(std::max<std::size_t>(1, log.rows() - 1));
+    for (int ch = 0; ch < kNumFitChannels; ++ch) out.open_loop_rms[ch] = std::sqrt(sum_sq[ch] / n);
+  } else {
+    // open loop over the whole log: one window from its first row, through the lags
+    Window whole{&log, 0, static_cast<int>(log.rows() - 1), {}};
+    for (int i = 0; i < kStartSize; ++i) whole.state[i] = log.x[0][kFirstChannel + i];
+    const RawResiduals raw = RawResidualsOf({whole}, block.data(), s);
+    for (int ch = 0; ch < kNumFitChannels; ++ch) out.open_loop_rms[ch] = raw.Rms(ch);
+  }
+  // re-anchored windows
   const std::vector<Window> windows = MakeWindows(one, window_s);
-  const std::array<double, kNumFitParams> block = ToBlock(FitVector(vehicle));
   const RawResiduals raw = RawResidualsOf(windows, block.data(), s);
   for (int ch = 0; ch < kNumFitChannels; ++ch) out.window_rms[ch] = raw.Rms(ch);
+  return out;
+}
+
+std::vector<double> ActuatorEstimates(const FitResult& fit) {
+  std::vector<double> out;
+  for (const ParameterEstimate& p : fit.parameters) {
+    if (std::find(kActuatorFitParamNames.begin(), kActuatorFitParamNames.end(), p.name) !=
+        kActuatorFitParamNames.end()) {
+      out.push_back(p.estimate);
+    }
+  }
   return out;
 }
 

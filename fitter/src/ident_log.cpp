@@ -12,6 +12,7 @@ namespace {
 
 const char* const kStateColumns[10] = {"x", "y", "z", "theta", "psi", "u", "v", "w", "q", "r"};
 const char* const kInputColumns[3] = {"tau1", "tau2", "tau3"};
+const char* const kCommandColumns[3] = {"tau_cmd1", "tau_cmd2", "tau_cmd3"};
 
 std::size_t RequireColumn(const Log& log, const std::string& name, const char* column) {
   for (std::size_t i = 0; i < log.columns.size(); ++i) {
@@ -32,6 +33,25 @@ IdentLog ToIdentLog(const Log& log, const std::string& name, std::size_t min_row
   std::size_t cs[10], ci[3];
   for (int i = 0; i < 10; ++i) cs[i] = RequireColumn(log, name, kStateColumns[i]);
   for (int i = 0; i < 3; ++i) ci[i] = RequireColumn(log, name, kInputColumns[i]);
+  // the commanded inputs: all three columns or none
+  std::size_t cc[3];
+  int commands = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (log.has(kCommandColumns[i])) {
+      cc[i] = log.column(kCommandColumns[i]);
+      ++commands;
+    }
+  }
+  if (commands != 0 && commands != 3) {
+    for (int i = 0; i < 3; ++i) {
+      if (!log.has(kCommandColumns[i])) {
+        throw ConfigError(name,
+                          std::string("row header, column ") + kCommandColumns[i],
+                          "",
+                          "the commanded input needs all three columns tau_cmd1..3 (or none)");
+      }
+    }
+  }
   const std::size_t n = log.rows();
   if (n < min_rows) {
     throw ConfigError(name,
@@ -44,6 +64,7 @@ IdentLog ToIdentLog(const Log& log, const std::string& name, std::size_t min_row
   out.t.resize(n);
   out.x.resize(n);
   out.tau.resize(n);
+  if (commands == 3) out.tau_cmd.resize(n);
   for (std::size_t r = 0; r < n; ++r) {
     auto cell = [&](std::size_t c, const char* col) {
       const double v = log.at(r, c);
@@ -53,6 +74,9 @@ IdentLog ToIdentLog(const Log& log, const std::string& name, std::size_t min_row
     out.t[r] = cell(ct, "t");
     for (int i = 0; i < 10; ++i) out.x[r][i] = cell(cs[i], kStateColumns[i]);
     for (int i = 0; i < 3; ++i) out.tau[r][i] = cell(ci[i], kInputColumns[i]);
+    if (commands == 3) {
+      for (int i = 0; i < 3; ++i) out.tau_cmd[r][i] = cell(cc[i], kCommandColumns[i]);
+    }
     if (r > 0 && !(out.t[r] > out.t[r - 1])) {
       throw ConfigError(name,
                         Where(r, "t"),

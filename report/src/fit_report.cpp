@@ -11,9 +11,7 @@ namespace {
 
 using fitter::FitResult;
 using fitter::kFitChannelNames;
-using fitter::kFitParamNames;
 using fitter::kNumFitChannels;
-using fitter::kNumFitParams;
 using io::Json;
 
 Json ChannelObject(const std::array<double, kNumFitChannels>& v) {
@@ -47,19 +45,23 @@ Json ParametersJson(const FitResult& res) {
 
 Json CorrelationsJson(const FitResult& res, double strong_limit) {
   Json matrix = Json::Array(), strong = Json::Array();
-  for (int i = 0; i < kNumFitParams; ++i) {
+  std::vector<std::string> names;
+  for (const fitter::ParameterEstimate& p : res.parameters) names.push_back(p.name);
+  const auto n = static_cast<Eigen::Index>(names.size());
+  for (Eigen::Index i = 0; i < n; ++i) {
     std::vector<double> row;
-    for (int k = 0; k < kNumFitParams; ++k) {
-      const double c = res.correlation.size() ? res.correlation(i, k) : NAN;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const double c = res.correlation.rows() == n ? res.correlation(i, k) : NAN;
       row.push_back(c);
       if (k > i && std::isfinite(c) && std::abs(c) >= strong_limit) {
-        strong.Push(
-            Json::Object({{"a", Json(kFitParamNames[i])}, {"b", Json(kFitParamNames[k])}, {"correlation", Json(c)}}));
+        strong.Push(Json::Object({{"a", Json(names[static_cast<std::size_t>(i)])},
+                                  {"b", Json(names[static_cast<std::size_t>(k)])},
+                                  {"correlation", Json(c)}}));
       }
     }
     matrix.Push(Json(row));
   }
-  return Json::Object({{"names", Json(kFitParamNames)}, {"matrix", matrix}, {"strong_pairs", strong}});
+  return Json::Object({{"names", Json(names)}, {"matrix", matrix}, {"strong_pairs", strong}});
 }
 
 const char* ModelVerdict(const fitter::ModelAdequacy& m) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "auv/vehicle_model.hpp"
 #include "fit_test_util.hpp"
 
 namespace auv::fitter {
@@ -251,7 +252,7 @@ TEST(FitTest, HoldingAWrongBuoyancyOffsetLeavesResidualsAboveTheNoise) {
 
 // The scaled start moves the hydrodynamic coefficients only: W, B, z_G and z_B are weighed and
 // measured, not guessed
-TEST(FitTest, TheScaledStartKeepsWeightBuoyancyAndCentres) {
+TEST(FitTest, TheScaledStartKeepsWeightBuoyancyAndCentresAndScalesTheCoefficients) {
   VehicleParams v;
   v.B = v.W - 25.0;
   v.zG = 0.02;
@@ -262,13 +263,22 @@ TEST(FitTest, TheScaledStartKeepsWeightBuoyancyAndCentres) {
   EXPECT_EQ(s.zB, v.zB);
   EXPECT_DOUBLE_EQ(s.m11, 1.3 * v.m11);
   EXPECT_DOUBLE_EQ(s.Nrr, 1.3 * v.Nrr);
+  // the extended terms are hydrodynamic coefficients too; x_G, x_B are lengths
+  v.Yuv = -40.0;
+  v.Mwdot = 3.0;
+  v.xG = 0.01;
+  const VehicleParams e = ScaledStart(v, 1.3);
+  EXPECT_DOUBLE_EQ(e.Yuv, 1.3 * v.Yuv);
+  EXPECT_DOUBLE_EQ(e.Mwdot, 1.3 * v.Mwdot);
+  EXPECT_EQ(e.xG, v.xG);
 }
 
 // A log from a vehicle with body-lift and cross-damping terms the fit's model leaves out, with the
 // noise the fit is told: the residuals stay well above that noise and the verdict says so; the same
 // manoeuvre on the vehicle the model can write down, with the same noise, is judged adequate and
 // its residuals are white
-TEST(FitTest, FlagsModelStructureInadequateOnlyWhenTheLogHasTermsTheFitLeavesOut) {
+// body lift and cross damping on the paper vehicle: terms the paper model leaves out
+VehicleParams LiftedVehicle() {
   VehicleParams lifted;
   lifted.Yuv = -60.0;
   lifted.Zuw = -60.0;
@@ -278,6 +288,11 @@ TEST(FitTest, FlagsModelStructureInadequateOnlyWhenTheLogHasTermsTheFitLeavesOut
   lifted.Nv = 80.0;
   lifted.Zq = -60.0;
   lifted.Mw = -80.0;
+  return lifted;
+}
+
+TEST(FitTest, FlagsModelStructureInadequateOnlyWhenTheLogHasTermsTheFitLeavesOut) {
+  const VehicleParams lifted = LiftedVehicle();
   const SensorNoise noise = RealisticNoise(6, 0.0);
   const FitResult bad = FitVehicle(
       {SyntheticLog(ShortManoeuvre(30.0), noise, "lifted", lifted)}, ScaledStart(VehicleParams{}, 1.2), FitOptions{});
@@ -325,6 +340,191 @@ TEST(FitTest, AParameterPinnedAtItsBoundIsMarkedAtBound) {
   EXPECT_TRUE(xuu.at_bound) << xuu.estimate;
   EXPECT_FALSE(xuu.well_determined);
   EXPECT_NE(r.advice.find("Xuu ended at its bound"), std::string::npos) << r.advice;
+}
+
+// A vehicle with every extended term (couplings, cross damping, lift) at values of the REMUS
+// preset's sign and order relative to the paper vehicle's masses and drag
+VehicleParams ExtendedVehicle() {
+  VehicleParams v;
+  v.Yrdot = 12.0;
+  v.Nvdot = 9.0;
+  v.Zqdot = -12.0;
+  v.Mwdot = -9.0;
+  v.Yr = 40.0;
+  v.Nv = -30.0;
+  v.Zq = -40.0;
+  v.Mw = 30.0;
+  v.Yuv = -60.0;
+  v.Yur = 25.0;
+  v.Zuw = -60.0;
+  v.Zuq = -25.0;
+  v.Muw = 60.0;
+  v.Muq = -20.0;
+  v.Nuv = -60.0;
+  v.Nur = -20.0;
+  return v;
+}
+
+// the start: masses and drag at 1.2x (ScaledStart), every extended term at 1.2x as well
+VehicleParams ExtendedStart(const VehicleParams& truth) {
+  VehicleParams s = ScaledStart(truth, 1.2);
+  for (double* f : {&s.Yrdot, &s.Nvdot, &s.Zqdot, &s.Mwdot, &s.Yr, &s.Nv, &s.Zq, &s.Mw, &s.Yuv, &s.Yur, &s.Zuw,
+                    &s.Zuq, &s.Muw, &s.Muq, &s.Nuv, &s.Nur}) {
+    *f *= 1.2;
+  }
+  return s;
+}
+
+TEST(FitTest, TheExtendedModelRecoversEveryCouplingCrossDampingAndLiftTermWithin1Percent) {
+  const VehicleParams truth = ExtendedVehicle();
+  const IdentLog log = SyntheticLog(ShortManoeuvre(30.0), SensorNoise{}, "extended", truth);
+  FitOptions opt;
+  opt.model = FitOptions::Model::kExtended;
+  const FitResult r = FitVehicle({log}, ExtendedStart(truth), opt);
+  ASSERT_TRUE(r.converged) << r.solver_brief;
+  const std::vector<double> want = FitVector(truth, opt.layout(), 0.0);
+  ASSERT_EQ(r.parameters.size(), want.size());
+  ASSERT_EQ(r.parameters.size(), 33u);
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_LT(RelativeError(r.parameters[i], want[i], truth), 0.01) << r.parameters[i].name;
+  }
+  // the vehicle written back holds the fitted terms
+  EXPECT_NEAR(r.vehicle.Yuv, truth.Yuv, 0.01 * std::abs(truth.Yuv));
+  EXPECT_NEAR(r.vehicle.Mwdot, truth.Mwdot, 0.01 * std::abs(truth.Mwdot));
+  EXPECT_EQ(r.correlation.rows(), 33);
+}
+
+// the log with lift and cross-damping terms that the paper model cannot explain (the inadequacy
+// test above) is explained by the extended model: the verdict turns adequate, the residuals white
+TEST(FitTest, TheExtendedModelIsJudgedAdequateWhereThePaperModelIsNot) {
+  const VehicleParams truth = LiftedVehicle();
+  const IdentLog log = SyntheticLog(ShortManoeuvre(30.0), RealisticNoise(6, 0.0), "extended", truth);
+  const FitResult paper = FitVehicle({log}, ScaledStart(truth, 1.2), FitOptions{});
+  EXPECT_FALSE(paper.model.adequate) << "worst " << paper.model.worst_spread_over_sigma;
+  FitOptions opt;
+  opt.model = FitOptions::Model::kExtended;
+  const FitResult ext = FitVehicle({log}, ExtendedStart(truth), opt);
+  ASSERT_TRUE(ext.converged) << ext.solver_brief;
+  EXPECT_TRUE(ext.model.adequate) << "worst " << ext.model.worst_spread_over_sigma << " in "
+                                  << ext.model.worst_channel;
+  for (int ch = 0; ch < kNumFitChannels; ++ch) {
+    EXPECT_NEAR(ext.model.robust_over_sigma[ch], 1.0, 0.15) << kFitChannelNames[ch];
+  }
+}
+
+// A log of the paper vehicle driven through first-order input lags (thrust 0.5 s, pitch moment
+// 0.2 s, yaw moment 0.3 s) with fin side forces proportional to the moments (the REMUS preset's
+// ratios Z_delta / M_delta = 1.57 and Y_delta / N_delta = -1.57 per metre), made here by an
+// independent integration of the 13-state system (vehicle plus lag states) at a tenth of the log
+// step; the commands are those of the excitation manoeuvre. The log holds the commanded (tau_cmd)
+// and the applied (tau) inputs.
+constexpr std::array<double, 3> kTimeConstants = {0.5, 0.2, 0.3};
+constexpr double kHeavePerPitch = 1.57, kSwayPerYaw = -1.57;
+
+IdentLog ActuatedLog() {
+  const IdentLog commands = SyntheticLog(ShortManoeuvre(30.0), SensorNoise{}, "commands");
+  const VehicleModel model{VehicleParams{}, true};  // with side forces
+  using X13 = Eigen::Matrix<double, 13, 1>;
+  auto f = [&](const X13& z, const Input& cmd) {
+    State x = z.head<10>();
+    State xdot;
+    BodyForce force;
+    force << z[10], kSwayPerYaw * z[12], kHeavePerPitch * z[11], z[11], z[12];
+    model.CalcDerivatives(x, force, Eigen::Vector3d::Zero(), &xdot);
+    X13 out;
+    out.head<10>() = xdot;
+    for (int i = 0; i < 3; ++i) out[10 + i] = (cmd[i] - z[10 + i]) / kTimeConstants[static_cast<std::size_t>(i)];
+    return out;
+  };
+  IdentLog log = commands;
+  log.name = "actuated";
+  log.tau_cmd = commands.tau;
+  X13 z;
+  z.head<10>() = commands.x[0];
+  z.tail<3>() = commands.tau[0];  // at rest on the first command
+  const int sub = 10;
+  const double h = log.dt / sub;
+  for (std::size_t k = 0; k < log.rows(); ++k) {
+    log.x[k] = z.head<10>();
+    log.tau[k] = z.tail<3>();
+    if (k + 1 == log.rows()) break;
+    for (int j = 0; j < sub; ++j) {
+      const Input& c = log.tau_cmd[k];
+      const X13 k1 = f(z, c), k2 = f(z + 0.5 * h * k1, c), k3 = f(z + 0.5 * h * k2, c), k4 = f(z + h * k3, c);
+      z += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+  }
+  return log;
+}
+
+TEST(FitTest, FitActuatorsRecoversTimeConstantsSideForcesAndTheModelWithin1Percent) {
+  const IdentLog log = ActuatedLog();
+  FitOptions opt;
+  opt.fit_actuators = true;
+  opt.initial_time_constant_s = 0.1;
+  const FitResult r = FitVehicle({log}, ScaledStart(VehicleParams{}, 1.2), opt);
+  ASSERT_TRUE(r.converged) << r.solver_brief;
+  ASSERT_EQ(r.parameters.size(), 22u);
+  const std::vector<double> want = FitVector(VehicleParams{}, opt.layout(), 0.0);
+  for (std::size_t i = 0; i < kNumFitParams; ++i) {
+    EXPECT_LT(RelativeError(r.parameters[i], want[i]), 0.01) << r.parameters[i].name;
+  }
+  const double truth[kNumActuatorFitParams] = {
+      kTimeConstants[0], kTimeConstants[1], kTimeConstants[2], kHeavePerPitch, kSwayPerYaw};
+  for (std::size_t i = 0; i < kNumActuatorFitParams; ++i) {
+    const ParameterEstimate& p = r.parameters[kNumFitParams + i];
+    EXPECT_EQ(p.name, kActuatorFitParamNames[i]);
+    EXPECT_NEAR(p.estimate, truth[i], 0.01 * std::abs(truth[i])) << p.name;
+    EXPECT_EQ(p.initial, i < kNumTimeConstants ? 0.1 : 0.0) << p.name;
+  }
+  EXPECT_TRUE(r.advice.empty()) << r.advice;
+  // the same log fitted without the actuators, on the applied X, M, N held per sample and no side
+  // forces: it leaves residuals the actuated fit does not
+  const FitResult held = FitVehicle({log}, ScaledStart(VehicleParams{}, 1.2), FitOptions{});
+  EXPECT_LT(r.final_cost, 1e-3 * held.final_cost);
+}
+
+// the held-out prediction of a model with actuators runs it on the commanded input through its
+// lags: with the true values it retraces the log; the same vehicle on the applied input held per
+// sample, without side forces, does not
+TEST(FitTest, PredictionWithTheActuatorsRetracesTheLogTheVehicleAloneDoesNot) {
+  const IdentLog log = ActuatedLog();
+  const std::vector<double> truth = {
+      kTimeConstants[0], kTimeConstants[1], kTimeConstants[2], kHeavePerPitch, kSwayPerYaw};
+  const PredictionError with = PredictLog(log, VehicleParams{}, 1.0, &truth);
+  const PredictionError without = PredictLog(log, VehicleParams{}, 1.0);
+  for (int ch = 0; ch < kNumFitChannels; ++ch) {
+    EXPECT_LT(with.window_rms[ch], 1e-5) << kFitChannelNames[ch];  // 0.5 % of the rate noise of the tests
+    EXPECT_GT(without.window_rms[ch], 100.0 * with.window_rms[ch]) << kFitChannelNames[ch];
+  }
+  EXPECT_LT(with.open_loop_rms[kU - kTheta], 1e-4);
+  const IdentLog no_commands = SyntheticLog(ShortManoeuvre(12.0), SensorNoise{}, "no_commands");
+  EXPECT_THROW(PredictLog(no_commands, VehicleParams{}, 1.0, &truth), ConfigError);
+}
+
+TEST(FitTest, FitActuatorsWithoutCommandedInputColumnsIsRejectedNamingTheColumn) {
+  const IdentLog log = SyntheticLog(ShortManoeuvre(12.0), SensorNoise{}, "no_commands");
+  FitOptions opt;
+  opt.fit_actuators = true;
+  try {
+    FitVehicle({log}, VehicleParams{}, opt);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("tau_cmd1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FitTest, FixingAnExtendedTermOfThePaperModelIsRejectedWithTheReason) {
+  FitOptions opt;
+  opt.fixed = {"Yuv"};
+  try {
+    opt.Validate();
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("extended"), std::string::npos) << e.what();
+  }
+  opt.model = FitOptions::Model::kExtended;
+  EXPECT_NO_THROW(opt.Validate());
 }
 
 TEST(FitTest, ALogShorterThanOneWindowIsRejected) {

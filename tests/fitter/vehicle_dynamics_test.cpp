@@ -125,6 +125,7 @@ TEST(VehicleDynamicsTest, JetInstantiationCarriesTheDoubleValues) {
   cj.w_minus_b = J(cd.w_minus_b);
   cj.pitch_munk_sign = cd.pitch_munk_sign;
   cj.extended = cd.extended;  // W != B: the extended form, without couplings
+  PrepareExtended(&cj);
   const VehicleModel model(p);
   for (const Sample& s : Samples()) {
     State want;

@@ -33,7 +33,21 @@ struct DynamicsCoefficients {
   T Zuw{0}, Zuq{0}, Muw{0}, Muq{0};           // body and fin lift, heave-pitch (signed)
   T restoring_x{0};                           // N m, x_G W - x_B B
   T m_xg{0};                                  // kg m, rigid-body m x_G
+  // the inverses of the sway-yaw block [m22 M26; M62 m66] and the heave-pitch block
+  // [m33 M35; M53 m55], row-major (the extended model multiplies by a coupled block's inverse);
+  // set by PrepareExtended once the masses and couplings are
+  T inv_vr[4]{}, inv_wq[4]{};
+  // the extended rows' coefficients of the products that appear in two terms, summed once:
+  // sway u r: Y_ur - m11; heave u q: m11 + Z_uq; pitch u w: sign (m33 - m11) + M_uw and u q:
+  // M_uq - m x_G; yaw u v: N_uv - (m22 - m11) and u r: N_ur - m x_G
+  T k_ur_sway{0}, k_uq_heave{0}, k_uw_pitch{0}, k_uq_pitch{0}, k_uv_yaw{0}, k_ur_yaw{0};
 };
+
+/// Sets p's derived entries (the inverse mass blocks, the summed coefficients) from its masses,
+/// couplings and terms: CoefficientsOf does; a caller that fills DynamicsCoefficients itself for
+/// the extended model must.
+template <typename T>
+void PrepareExtended(DynamicsCoefficients<T>* p);
 
 /// CAUTION: hot loop. x_dot = f(x, F) + [c_ned; 0] for the state x = [x, y, z, theta, psi, u, v,
 /// w, q, r] (state.hpp), the applied body force F = [X, Y, Z, M, N] (state.hpp BodyForce) and the

@@ -94,7 +94,15 @@ struct PredictionError {
 };
 
 /// Simulates `vehicle` on the log's inputs (RK4 at the log step, no current: the velocities are
-/// water-relative) and compares with the logged states.
-PredictionError PredictLog(const IdentLog& log, const VehicleParams& vehicle, double window_s);
+/// water-relative) and compares with the logged states. With `actuators` (the 5 values of
+/// kActuatorFitParamNames, as a fit_actuators fit estimates them) the model is driven by the
+/// commanded input (the log must hold tau_cmd1..3) through the lags, with the fins' side forces.
+PredictionError PredictLog(const IdentLog& log,
+                           const VehicleParams& vehicle,
+                           double window_s,
+                           const std::vector<double>* actuators = nullptr);
+
+/// The actuators' estimates of a fit_actuators fit (kActuatorFitParamNames order); empty otherwise.
+std::vector<double> ActuatorEstimates(const FitResult& fit);
 
 }  // namespace auv::fitter

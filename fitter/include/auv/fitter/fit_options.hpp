@@ -37,6 +37,41 @@ constexpr std::array<const char*, kNumFitParams> kFitParamNames{"m11",
 constexpr int kFitRestoring = 15;
 constexpr int kFitBuoyancy = 16;
 
+/// The 16 terms of a real torpedo that the "extended" model estimates beyond kFitParamNames
+/// (VehicleParams' fields of the same names: couplings, cross damping, lift). x_G, x_B and the
+/// rigid-body m x_G they imply are taken from the initial vehicle.
+constexpr int kNumExtendedFitParams = 16;
+constexpr std::array<const char*, kNumExtendedFitParams> kExtendedFitParamNames{
+    "Yrdot", "Nvdot", "Zqdot", "Mwdot", "Yr", "Nv", "Zq", "Mw", "Yuv", "Yur", "Zuw", "Zuq", "Muw", "Muq", "Nuv", "Nur"};
+
+/// The actuators' parameters that fit_actuators estimates: the first-order time constant (s) of
+/// each input channel (applied_dot = (commanded - applied) / T for the thrust, the pitch moment and
+/// the yaw moment), and the fins' side forces per moment (1/m): stern planes and rudders make
+/// Z = (Z_delta / M_delta) M and Y = (Y_delta / N_delta) N at every instant, whatever the speed.
+constexpr int kNumActuatorFitParams = 5;
+constexpr int kNumTimeConstants = 3;  // the first three
+constexpr std::array<const char*, kNumActuatorFitParams> kActuatorFitParamNames{"thrust_time_constant",
+                                                                                "pitch_time_constant",
+                                                                                "yaw_time_constant",
+                                                                                "heave_force_per_pitch_moment",
+                                                                                "sway_force_per_yaw_moment"};
+
+/// Which parameters a fit estimates, and where they sit in its vector: the 17 of kFitParamNames,
+/// then (model "extended") the 16 of kExtendedFitParamNames, then (fit_actuators) the 5 of
+/// kActuatorFitParamNames.
+struct FitLayout {
+  bool extended{false};
+  bool actuators{false};
+  int size() const {
+    return kNumFitParams + (extended ? kNumExtendedFitParams : 0) + (actuators ? kNumActuatorFitParams : 0);
+  }
+  int extended_offset() const { return kNumFitParams; }  // meaningful when `extended`
+  int actuator_offset() const { return kNumFitParams + (extended ? kNumExtendedFitParams : 0); }
+  bool IsActuator(int i) const { return actuators && i >= actuator_offset(); }
+  bool IsTimeConstant(int i) const { return IsActuator(i) && i < actuator_offset() + kNumTimeConstants; }
+  std::vector<std::string> names() const;
+};
+
 /// The state channels the fit compares (state indices 3..9): attitude and water-relative
 /// velocities. Positions are not fitted: their kinematics add no parameter but the current.
 constexpr int kNumFitChannels = 7;
@@ -44,13 +79,18 @@ constexpr std::array<const char*, kNumFitChannels> kFitChannelNames{"theta", "ps
 
 /// The parameters of a vehicle as the fitter's vector (kFitParamNames order).
 std::array<double, kNumFitParams> FitVector(const VehicleParams& p);
+/// The same in `layout`: then the extended terms, then the actuators' (`time_constant` each, no
+/// side forces).
+std::vector<double> FitVector(const VehicleParams& p, const FitLayout& layout, double time_constant);
 /// `base` with the fitted values written back: the buoyancy offset as B = W - w_minus_b (the weight
 /// W of `base` is kept: it is the vehicle's mass, weighed), then the restoring coefficient by z_G
-/// (z_G = (restoring + z_B B) / W), so W and z_B stay those of `base`.
-VehicleParams FromFitVector(const std::array<double, kNumFitParams>& v, const VehicleParams& base);
+/// (z_G = (restoring + z_B B) / W), so W and z_B stay those of `base`; the extended terms when the
+/// layout has them (the actuators' parameters are not the vehicle's).
+VehicleParams FromFitVector(const std::vector<double>& v, const FitLayout& layout, const VehicleParams& base);
 
-/// The start of a fit from a known vehicle: its masses, inertias and drag scaled by `factor`, its
-/// W, B, z_G and z_B as given (weighed and measured quantities, not guesses to perturb).
+/// The start of a fit from a known vehicle: its masses, inertias, drag and extended terms
+/// (couplings, cross damping, lift) scaled by `factor`, its W, B, z_G, z_B, x_G and x_B as given
+/// (weighed and measured quantities, not guesses to perturb).
 VehicleParams ScaledStart(const VehicleParams& known, double factor);
 
 /// Output-error fit by multiple shooting: the logs are cut into windows of `window_s`; in each
@@ -69,8 +109,18 @@ struct FitOptions {
   /// the same matrix, slower.
   enum class CovarianceMethod { kSchur, kCeres };
   static constexpr std::array<const char*, 2> kCovarianceMethodNames{"schur", "ceres"};
+  /// The model structure fitted: the paper's (kFitParamNames) or with the terms of a real torpedo
+  /// as well (kExtendedFitParamNames).
+  enum class Model { kPaper, kExtended };
+  static constexpr std::array<const char*, 2> kModelNames{"paper", "extended"};
 
-  double window_s{1.0};  // s, shooting window length
+  Model model{Model::kPaper};
+  /// Estimate the actuators (kActuatorFitParamNames): the model is driven by the commanded input
+  /// (log columns tau_cmd1..3) through a first-order lag per channel, started in each window from
+  /// the applied input logged at its start (tau1..3), and the fins' side forces follow the moments.
+  bool fit_actuators{false};
+  double initial_time_constant_s{0.1};  // s, start of every time constant (fit_actuators)
+  double window_s{1.0};                 // s, shooting window length
   Anchor anchor{Anchor::kFree};
   Loss loss{Loss::kHuber};
   double loss_scale{3.0};          // -, robust-loss scale in units of the channel sigma
@@ -92,8 +142,25 @@ struct FitOptions {
 
   /// Throws ConfigError for a broken rule or an unknown / unsupported fixed parameter.
   void Validate() const;
+  FitLayout layout() const { return FitLayout{model == Model::kExtended, fit_actuators}; }
 
   void VisitFields(FieldVisitor& v) {
+    v.Choice("model",
+             &model,
+             kModelNames,
+             "model structure: paper (17 parameters) | extended (and the 16 coupling, cross-damping and lift terms)",
+             Presence::kExtension);
+    v.Flag("fit_actuators",
+           &fit_actuators,
+           "estimate the actuators' time constants and the fins' side forces per moment from the commanded input "
+           "(columns tau_cmd1..3)",
+           Presence::kExtension);
+    v.Field("initial_time_constant_s",
+            &initial_time_constant_s,
+            Positive(),
+            "s",
+            "start of each time constant when fit_actuators is on",
+            Presence::kExtension);
     v.Field("window_s", &window_s, Positive(), "s", "multiple-shooting window length");
     v.Choice("anchor", &anchor, kAnchorNames, "window start states: free (estimated) | log (re-anchored to the log)");
     v.Choice("loss", &loss, kLossNames, "robust loss per residual: none | huber | cauchy");
@@ -133,7 +200,8 @@ struct FitOptions {
             "any channel, the verdict is \"model structure inadequate\" (the sigmas must be the sensors' noise)");
     v.Texts("fixed",
             &fixed,
-            "parameters held at the initial vehicle's values (names of kFitParamNames: m11 ... restoring)");
+            "parameters held at the initial values (names of the fitted model's parameters: m11 ... w_minus_b, "
+            "the extended terms, the actuators')");
   }
 };
 
