@@ -33,6 +33,7 @@ auv_test_executable(core_tests
     core/prescribed_performance_test.cpp
     core/exponential_decay_test.cpp
     core/sensors_test.cpp
+    core/random_test.cpp
     core/angles_test.cpp
     core/actuators_test.cpp
     core/dcarc_test.cpp

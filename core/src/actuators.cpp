@@ -24,20 +24,6 @@ void ActuatorParams::Validate() const {
   }
 }
 
-void RateLimitedLag::Start(double x0, double c, double T, double rate) {
-  assert(T >= 0 && rate > 0);
-  x0_ = x0;
-  c_ = c;
-  T_ = T;
-  rate_ = rate;
-  const double e0 = c - x0;
-  sign_ = e0 > 0 ? 1.0 : (e0 < 0 ? -1.0 : 0.0);
-  // the lag's own rate |e| / T exceeds the limit until |e| = rate T: a ramp at the limit first
-  const double knee = rate * T;
-  ramp_end_ = std::abs(e0) > knee ? (std::abs(e0) - knee) / rate : 0.0;
-  x1_ = ramp_end_ > 0.0 ? x0 + sign_ * rate * ramp_end_ : x0;
-}
-
 double RateLimitedLag::At(double s) const {
   if (s <= 0.0) return T_ == 0.0 && ramp_end_ == 0.0 ? c_ : x0_;  // no lag, no ramp: at once
   if (s < ramp_end_) return x0_ + sign_ * rate_ * s;
@@ -69,9 +55,9 @@ void Actuators::Command(const Input& tau, double u_measured, double period) {
   if (first_) thrust_ = thrust_c;
   first_ = false;
   const double inf = std::numeric_limits<double>::infinity();
-  thrust_lag_.Start(thrust_, thrust_c, p_.thrust_time_constant, inf);
-  pitch_lag_.Start(delta_s_, ds_c, p_.fin_time_constant, fin_rate_);
-  yaw_lag_.Start(delta_r_, dr_c, p_.fin_time_constant, fin_rate_);
+  thrust_lag_.Start(thrust_, thrust_c, p_.thrust_time_constant, inf, period);
+  pitch_lag_.Start(delta_s_, ds_c, p_.fin_time_constant, fin_rate_, period);
+  yaw_lag_.Start(delta_r_, dr_c, p_.fin_time_constant, fin_rate_, period);
   // saturated: the command is clipped, or the rate limit binds for part of the period
   const double knee = fin_rate_ * p_.fin_time_constant;
   thrust_saturated_ = thrust_c != tau[0];
@@ -81,17 +67,37 @@ void Actuators::Command(const Input& tau, double u_measured, double period) {
 
 BodyForce Actuators::ForceAt(double s, double u) const {
   const double q = u * std::abs(u);
-  const double ds = pitch_lag_.At(s), dr = yaw_lag_.At(s);
+  // the integrator's stages at the period's start, middle and end (s = (t + h/2) - t may differ
+  // from h/2 in the last bit) take the values Start evaluated; any other time the closed form
+  const double tol = 1e-9 * period_;
+  double thrust, ds, dr;
+  if (s <= 0.0) {
+    thrust = thrust_lag_.start();
+    ds = pitch_lag_.start();
+    dr = yaw_lag_.start();
+  } else if (std::abs(s - 0.5 * period_) <= tol) {
+    thrust = thrust_lag_.middle();
+    ds = pitch_lag_.middle();
+    dr = yaw_lag_.middle();
+  } else if (std::abs(s - period_) <= tol) {
+    thrust = thrust_lag_.end();
+    ds = pitch_lag_.end();
+    dr = yaw_lag_.end();
+  } else {
+    thrust = thrust_lag_.At(s);
+    ds = pitch_lag_.At(s);
+    dr = yaw_lag_.At(s);
+  }
   BodyForce f;
-  f << thrust_lag_.At(s), p_.fin_sway_force * q * dr, p_.fin_heave_force * q * ds, p_.fin_pitch_moment * q * ds,
+  f << thrust, p_.fin_sway_force * q * dr, p_.fin_heave_force * q * ds, p_.fin_pitch_moment * q * ds,
       p_.fin_yaw_moment * q * dr;
   return f;
 }
 
 void Actuators::Advance() {
-  thrust_ = thrust_lag_.At(period_);
-  delta_s_ = pitch_lag_.At(period_);
-  delta_r_ = yaw_lag_.At(period_);
+  thrust_ = thrust_lag_.end();
+  delta_s_ = pitch_lag_.end();
+  delta_r_ = yaw_lag_.end();
 }
 
 }  // namespace auv

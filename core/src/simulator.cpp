@@ -120,7 +120,9 @@ RolloutResult Simulate(const Plant& plant,
   Reference ref;
   Input tau = Input::Zero();      // the controller's command
   Input applied = Input::Zero();  // X, M, N applied at t (the command without actuators)
-  Measurement m;
+  BodyForce f0 = BodyForce::Zero();  // the actuators' force at the start of the period
+  Measurement unsensed;  // the perfect measurement, when the sensors are off
+  const Measurement* m = &unsensed;  // what the controller reads this step (the sensors' own slot when on)
   const long progress_every = std::max(1L, n_steps / 20);
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -139,7 +141,7 @@ RolloutResult Simulate(const Plant& plant,
       row[c++] = actuators.delta_r();
     }
     if (sensed) {
-      for (double v : {m.eta1.x(), m.eta1.y(), m.eta1.z(), m.theta(), m.psi(), m.u, m.q, m.r}) {
+      for (double v : {m->eta1.x(), m->eta1.y(), m->eta1.z(), m->theta(), m->psi(), m->u, m->q, m->r}) {
         row[c++] = computed ? v : nan;
       }
     }
@@ -181,8 +183,12 @@ RolloutResult Simulate(const Plant& plant,
       break;
     }
     plant.CalcDrift(t, x, &drift);
-    m = sensed ? sensors.Read(x, drift) : Measure(x, drift);
-    controller->Compute(t, m, ref, &tau);
+    if (sensed) {
+      m = &sensors.Read(x, drift);
+    } else {
+      unsensed = Measure(x, drift);
+    }
+    controller->Compute(t, *m, ref, &tau);
     const double err = (x.segment<3>(kX) - ref.position).norm();
     if (!tau.allFinite()) {
       applied = tau;
@@ -195,8 +201,8 @@ RolloutResult Simulate(const Plant& plant,
       break;
     }
     if (actuated) {
-      actuators.Command(tau, m.u, dt);
-      const BodyForce f0 = actuators.ForceAt(0.0, x[kU]);
+      actuators.Command(tau, m->u, dt);
+      f0 = actuators.ForceAt(0.0, x[kU]);
       applied = Input(f0[kForceX], f0[kMomentM], f0[kMomentN]);
       acc.AddSaturation(actuators.thrust_saturated(), actuators.pitch_fin_saturated(), actuators.yaw_fin_saturated());
     } else {
@@ -223,7 +229,8 @@ RolloutResult Simulate(const Plant& plant,
           t,
           dt,
           config.substeps,
-          [&actuators](double s, double u) { return actuators.ForceAt(s, u); },
+          // the period's start is x itself: the force applied there is f0
+          [&actuators, &f0](double s, double u) { return s <= 0.0 ? f0 : actuators.ForceAt(s, u); },
           &x,
           &drift);
       actuators.Advance();

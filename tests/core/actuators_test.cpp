@@ -17,11 +17,15 @@ namespace {
 
 TEST(ActuatorsTest, LagWithoutRateLimitIsTheAnalyticFirstOrderStepResponse) {
   RateLimitedLag lag;
-  lag.Start(2.0, 7.0, 0.3, std::numeric_limits<double>::infinity());
+  lag.Start(2.0, 7.0, 0.3, std::numeric_limits<double>::infinity(), 0.1);
   for (double s = 0.0; s <= 2.0; s += 0.01) {
     EXPECT_NEAR(lag.At(s), 7.0 + (2.0 - 7.0) * std::exp(-s / 0.3), 1e-14) << s;
   }
-  lag.Start(2.0, 7.0, 0.0, std::numeric_limits<double>::infinity());
+  // the stage values evaluated at the start: the same closed form at the period's middle and end
+  EXPECT_EQ(lag.start(), lag.At(0.0));
+  EXPECT_EQ(lag.middle(), lag.At(0.05));
+  EXPECT_EQ(lag.end(), lag.At(0.1));
+  lag.Start(2.0, 7.0, 0.0, std::numeric_limits<double>::infinity(), 0.1);
   EXPECT_EQ(lag.At(0.0), 7.0);  // no lag: the command at once
 }
 
@@ -30,7 +34,9 @@ TEST(ActuatorsTest, RateLimitedLagMatchesFineIntegrationAndNeverExceedsTheRate) 
     for (double c : {0.2, -0.15, 0.01}) {
       const double rate = 0.5, x0 = 0.03;
       RateLimitedLag lag;
-      lag.Start(x0, c, T, rate);
+      lag.Start(x0, c, T, rate, 0.1);
+      EXPECT_NEAR(lag.middle(), lag.At(0.05), 1e-15);
+      EXPECT_NEAR(lag.end(), lag.At(0.1), 1e-15);
       // explicit Euler with a tiny step on x_dot = clip((c - x) / T, -rate, rate)
       double x = x0, prev = lag.At(0.0);
       const double h = 1e-6;

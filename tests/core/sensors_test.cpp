@@ -105,6 +105,29 @@ TEST(SensorsTest, NoiseHasItsBiasAndStandardDeviationWithinConfidenceBounds) {
   check(sum_q, sum_q2, -0.001, 0.002, "rates");
 }
 
+// the measured attitude's sines and cosines come from the plant's by angle addition (no
+// trigonometric call): they are those of the measured angles, for small errors and for outliers
+TEST(SensorsTest, MeasuredAttitudeTrigIsThatOfTheMeasuredAngles) {
+  for (double sigma_deg : {0.1, 0.5, 5.0}) {
+    SensorParams p;
+    p.enabled = true;
+    p.attitude_deg.sigma = sigma_deg;
+    p.attitude_deg.outlier_rate = 0.05;
+    p.attitude_deg.outlier_size = 20.0;
+    Sensors s(p, 0.01);
+    const State x = Still();
+    const PlantDrift d = DriftOf(x);
+    for (int k = 0; k < 20000; ++k) {
+      const Measurement m = s.Read(x, d);
+      const AttitudeTrig want = TrigOf(m.theta(), m.psi());
+      ASSERT_NEAR(m.trig().ct, want.ct, 4e-16) << sigma_deg << " " << k;
+      ASSERT_NEAR(m.trig().st, want.st, 4e-16) << sigma_deg << " " << k;
+      ASSERT_NEAR(m.trig().cp, want.cp, 4e-16) << sigma_deg << " " << k;
+      ASSERT_NEAR(m.trig().sp, want.sp, 4e-16) << sigma_deg << " " << k;
+    }
+  }
+}
+
 TEST(SensorsTest, LatencyDelaysEveryChannelByExactlyItsSteps) {
   SensorParams p;
   p.enabled = true;

@@ -16,6 +16,8 @@
 ///   delta_c = tau / (coefficient u_a |u_a|),  u_a = max(u, allocation_speed).
 
 #include <Eigen/Core>
+#include <cassert>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -71,10 +73,16 @@ struct ActuatorParams {
 /// One first-order lag with a rate limit over one period with its command held (closed form).
 class RateLimitedLag {
  public:
-  /// From the value x0 toward the command c: time constant T >= 0, rate limit > 0 (may be inf).
-  void Start(double x0, double c, double T, double rate);
+  /// From the value x0 toward the command c over a period of length `period`: time constant
+  /// T >= 0, rate limit > 0 (may be inf). Evaluates the values at the period's middle and end
+  /// (the integrator's stage times): without a ramp from the exponential's decay over half and
+  /// the whole period, computed once for a given T and period.
+  void Start(double x0, double c, double T, double rate, double period);
   /// CAUTION: hot loop. The value s >= 0 after the start.
   double At(double s) const;
+  double start() const { return start_; }    // At(0)
+  double middle() const { return middle_; }  // At(period / 2)
+  double end() const { return end_; }        // At(period)
   double command() const { return c_; }
 
  private:
@@ -82,7 +90,40 @@ class RateLimitedLag {
   double sign_{0};      // direction of the ramp
   double ramp_end_{0};  // s, end of the rate-limited ramp
   double x1_{0};        // value at the ramp's end
+  double start_{0}, middle_{0}, end_{0};
+  // exp(-(period / 2) / T) and exp(-period / T) for the T and period they were computed for
+  double decay_T_{-1}, decay_period_{-1}, decay_middle_{0}, decay_end_{0};
 };
+
+// inline: three calls per control step
+inline void RateLimitedLag::Start(double x0, double c, double T, double rate, double period) {
+  assert(T >= 0 && rate > 0 && period > 0);
+  x0_ = x0;
+  c_ = c;
+  T_ = T;
+  rate_ = rate;
+  const double e0 = c - x0;
+  sign_ = e0 > 0 ? 1.0 : (e0 < 0 ? -1.0 : 0.0);
+  // the lag's own rate |e| / T exceeds the limit until |e| = rate T: a ramp at the limit first
+  const double knee = rate * T;
+  ramp_end_ = std::abs(e0) > knee ? (std::abs(e0) - knee) / rate : 0.0;
+  x1_ = ramp_end_ > 0.0 ? x0 + sign_ * rate * ramp_end_ : x0;
+  start_ = T == 0.0 && ramp_end_ == 0.0 ? c : x0;  // At(0)
+  if (ramp_end_ > 0.0 || T == 0.0) {
+    middle_ = At(0.5 * period);
+    end_ = At(period);
+    return;
+  }
+  // no ramp: c + (x0 - c) exp(-s / T), the exponentials the same every period
+  if (T != decay_T_ || period != decay_period_) {
+    decay_T_ = T;
+    decay_period_ = period;
+    decay_middle_ = std::exp(-(0.5 * period) / T);
+    decay_end_ = std::exp(-period / T);
+  }
+  middle_ = c + (x1_ - c) * decay_middle_;
+  end_ = c + (x1_ - c) * decay_end_;
+}
 
 /// The actuators' state across periods. Reset() before a run; per period: Command(), then ForceAt()
 /// for any time inside the period, then Advance().

@@ -82,20 +82,26 @@ class Sensors {
 
   void Reset();
   /// CAUTION: hot loop. The measurement the controller gets at this step, from the true state and
-  /// the plant's drift at it.
-  Measurement Read(const State& x, const PlantDrift& drift);
+  /// the plant's drift at it (valid until the next Read).
+  const Measurement& Read(const State& x, const PlantDrift& drift);
 
  private:
-  // one reading: eta1 (3), theta, psi (rad), eta1_dot (3), u, q, r
-  using Reading = Eigen::Matrix<double, 11, 1>;
-  double Noisy(double value, const ChannelNoise& n, double scale);
+  // a channel's noise in the state's units (degrees converted), and whether it has any
+  struct ChannelError {
+    bool active{false};
+    double bias{0}, sigma{0}, outlier_rate{0}, outlier{0};  // outlier: the offset's magnitude
+  };
+  static ChannelError ErrorOf(const ChannelNoise& n, double scale);
+  // the error of one reading of a channel (bias, white noise, outlier)
+  double Error(const ChannelError& c);
 
   SensorParams p_;
+  ChannelError position_, attitude_, velocity_, surge_, rates_;
   long fix_every_{1};  // control steps between position fixes
   Rng rng_;
   long step_{0};
   Eigen::Vector3d last_fix_{Eigen::Vector3d::Zero()};
-  std::vector<Reading> ring_;  // latency_steps + 1 readings
+  std::vector<Measurement> ring_;  // latency_steps + 1 readings
 };
 
 }  // namespace auv
