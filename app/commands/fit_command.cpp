@@ -49,6 +49,7 @@ int Run(const FitArgs& a) {
   // a log must hold one window plus a sample; the exact window check is in FitVehicle
   std::vector<IdentLog> logs;
   for (const std::string& path : a.logs) logs.push_back(LoadIdentLog(path, 3));
+  CheckLogsHoldTheInputs(logs, opt);
   if (a.initial.empty()) {  // said once the inputs are read, so a bad input still gets a one-line error
     std::cerr << "auvtune fit: NOTE no --initial given: starting from the paper's vehicle (vehicles/paper.json), "
                  "whose W, B, z_G and z_B are held or used as the start; give your vehicle's file with --initial\n";

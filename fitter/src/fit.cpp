@@ -540,14 +540,8 @@ std::vector<bool> CheckInputs(const std::vector<IdentLog>& logs, const VehiclePa
                         "too short to fit: a log must hold at least one window of " + FormatNumber(options.window_s) +
                             " s plus one sample");
     }
-    if (options.fit_actuators && log.tau_cmd.empty()) {
-      throw ConfigError(log.name,
-                        "row header, column tau_cmd1",
-                        "",
-                        "fit_actuators needs the commanded input (columns tau_cmd1..3, as `auvtune run --log` writes them "
-                        "with actuators on) beside the applied tau1..3");
-    }
   }
+  CheckLogsHoldTheInputs(logs, options);
   const std::vector<std::string> names = options.layout().names();
   std::vector<bool> fixed(names.size(), false);
   for (const std::string& f : options.fixed) {
@@ -806,6 +800,18 @@ FitResult FailedFit(const std::vector<double>& init_phys,
 }
 
 }  // namespace
+
+void CheckLogsHoldTheInputs(const std::vector<IdentLog>& logs, const FitOptions& options) {
+  for (const IdentLog& log : logs) {
+    if (options.fit_actuators && log.tau_cmd.empty()) {
+      throw ConfigError(log.name,
+                        "row header, column tau_cmd1",
+                        "",
+                        "fit_actuators needs the commanded input (columns tau_cmd1..3, as `auvtune run --log` writes them "
+                        "with actuators on) beside the applied tau1..3");
+    }
+  }
+}
 
 FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& initial, const FitOptions& options) {
   const std::vector<bool> fixed = CheckInputs(logs, initial, options);

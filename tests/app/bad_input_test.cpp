@@ -592,6 +592,10 @@ void ExciteAndFitCases(std::vector<BadInput>* out) {
       {"fixed_m22_alone", R"({"fixed": ["m22"]})", "/fixed: m22 and m33 can be fixed only together with m11"},
       {"threads_zero", R"({"threads": 0})", "/threads: must be an integer in [1, 64]"},
       {"iterations_fraction", R"({"max_iterations": 2.5})", "/max_iterations: must be an integer"},
+      {"model_unknown", R"({"model": "full"})", "/model: must be one of"},
+      {"fixed_extended_term_of_paper_model", R"({"fixed": ["Yuv"]})", "fitted only with model \"extended\""},
+      {"time_constant_zero", R"({"fit_actuators": true, "initial_time_constant_s": 0})",
+       "/initial_time_constant_s: must be finite and > 0"},
   };
   for (const E& c : fit) {
     out->push_back({"fit_" + std::string(c.name),
@@ -600,6 +604,12 @@ void ExciteAndFitCases(std::vector<BadInput>* out) {
                     c.expect,
                     "{D}/f.json"});
   }
+  // the log is the bad input: it lacks the commanded input the options ask to fit
+  out->push_back({"fit_actuators_without_commands",
+                  "fit {D}/log.csv --config {D}/f.json --out {KEEP}",
+                  {{"f.json", R"({"fit_actuators": true})"}, {"log.csv", good}},
+                  "fit_actuators needs the commanded input",
+                  "{D}/log.csv"});
   out->push_back({"fit_config_deep_nesting",
                   "fit {D}/log.csv --config {D}/f.json --out {KEEP}",
                   {{"f.json", kDeep}, {"log.csv", good}},
@@ -613,6 +623,9 @@ void ExciteAndFitCases(std::vector<BadInput>* out) {
       {"header_only", "t,x,y,z,theta,psi,u,v,w,q,r,tau1,tau2,tau3\n", "too short to fit"},
       {"invisible_character", "t,x\t\n0,1\n", "a column name must not hold a tab"},
       {"empty", "", "a log needs a header row"},
+      {"partial_commands",
+       "t,x,y,z,theta,psi,u,v,w,q,r,tau1,tau2,tau3,tau_cmd1\n0,0,0,0,0,0,1,0,0,0,0,300,0,0,300\n",
+       "column tau_cmd2: the commanded input needs all three columns"},
   };
   for (const E& c : logs) {
     out->push_back(

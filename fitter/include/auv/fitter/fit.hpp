@@ -78,6 +78,10 @@ struct FitResult {
   std::string solver_brief;
 };
 
+/// Throws ConfigError naming the first log without the commanded input (tau_cmd1..3) when the
+/// options fit the actuators (FitVehicle checks it too; a caller can check before any other work).
+void CheckLogsHoldTheInputs(const std::vector<IdentLog>& logs, const FitOptions& options);
+
 /// Fits the free parameters of `initial` to the logs (all with the same sample period).
 /// Fixed parameters keep the initial values. W and z_B are never fitted (the fitted restoring
 /// coefficient and buoyancy offset are realised through B and z_G); neither is the pitch-Munk option.
