@@ -3,7 +3,7 @@
 # thruster's lag, the fins' servo lag, rate limits and side forces, noisy delayed sensors in the
 # loop), fitted three ways: the paper's model, the extended model, and the extended model with the
 # actuators. Regenerates results/remus/identification/ (fit reports, tables, fitted vehicles).
-# About six minutes on one core.
+# About four minutes on one core.
 # Usage: scripts/remus-identification.sh [path/to/auvtune]   (default: build/app/auvtune)
 set -euo pipefail
 cd "$(dirname "$0")/.."
