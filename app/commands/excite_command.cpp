@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -24,6 +25,8 @@ struct ExciteArgs {
   std::string truth;
   long long seed{-1};
   std::string duration;  // text: "nan" and "inf" are refused, not taken for "not given"
+  bool progress{false};
+  bool quiet{false};
 };
 
 // the --duration override: "" (none), or a finite duration > 0 in seconds
@@ -56,7 +59,9 @@ int Run(const ExciteArgs& a) {
         a.config.empty() ? "the default manoeuvre" : a.config, "/manoeuvre/duration", e.value(), e.rule());
   }
   Log log;
-  const RolloutResult res = fitter::RunExcitation(sc, cfg.manoeuvre, &log);
+  const Progress progress("excite/" + sc.name, ShowProgress(a.progress, a.quiet));
+  const RolloutResult res = fitter::RunExcitation(
+      sc, cfg.manoeuvre, &log, progress.enabled() ? std::function<void(double)>(progress) : nullptr);
   if (!a.truth.empty()) io::WriteOutput(a.truth, LogToCsv(log));
   const long outliers = fitter::AddSensorNoise(cfg.noise, &log);
   io::WriteOutput(a.out, LogToCsv(log));
@@ -83,6 +88,7 @@ Command AddExciteCommand(CLI::App& app) {
       .Option("--truth", &a->truth, "Also write the noise-free log to this CSV file")
       .Option("--seed", &a->seed, "Override the noise seed (an integer in [0, 2147483647])")
       .Option("--duration", &a->duration, "Override the manoeuvre duration (s, > 0)");
+  AddProgressFlags(&args, &a->progress, &a->quiet);
   return {args.app(), [a] {
             if (a->seed < -1 || a->seed > 2147483647) {
               throw ConfigError("", "--seed", std::to_string(a->seed), "must be an integer in [0, 2147483647]");

@@ -2,6 +2,8 @@
 // errors, verdicts, residuals and a held-out validation; writes a vehicle file and a report.
 
 #include <chrono>
+#include <functional>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -30,6 +32,8 @@ struct FitArgs {
   std::string validate;
   int threads{0};
   bool verbose{false};
+  bool progress{false};
+  bool quiet{false};
 };
 
 int Run(const FitArgs& a) {
@@ -54,7 +58,14 @@ int Run(const FitArgs& a) {
     std::cerr << "auvtune fit: NOTE no --initial given: starting from the paper's vehicle (vehicles/paper.json), "
                  "whose W, B, z_G and z_B are held or used as the start; give your vehicle's file with --initial\n";
   }
-  const FitResult res = FitVehicle(logs, initial, opt);
+  // progress: the solver's iteration and cost, on one line of stderr
+  const bool show = ShowProgress(a.progress, a.quiet);
+  const auto on_iteration = [&opt](int k, double cost) {
+    std::fprintf(stderr, "\rfit: iteration %d of at most %d, cost %.6g   ", k, opt.max_iterations, cost);
+    std::fflush(stderr);
+  };
+  const FitResult res = FitVehicle(logs, initial, opt, show ? std::function<void(int, double)>(on_iteration) : nullptr);
+  if (show) std::fprintf(stderr, "\n");
   PredictionError val;
   const bool validate = !a.validate.empty() && !res.failed;
   if (validate) {
@@ -116,6 +127,7 @@ Command AddFitCommand(CLI::App& app) {
       .Option("--validate", &a->validate, "Held-out CSV log: report the fitted model's prediction error on it")
       .Option("--threads", &a->threads, "Threads for the Jacobian (an integer in [1, 64]; overrides the config)")
       .Flag("--verbose", &a->verbose, "Let Ceres, glog and CHOLMOD print their messages (silent by default)");
+  AddProgressFlags(&args, &a->progress, &a->quiet);
   return {args.app(), [a] {
             if (!(std::isfinite(a->initial_factor) && a->initial_factor > 0)) {
               throw ConfigError("", "--initial-factor", FormatNumber(a->initial_factor), "must be finite and > 0");

@@ -73,7 +73,10 @@ void ExcitationController::Compute(double t, const Measurement& m, const Referen
   (*tau)[2] = yaw_sign_ * p_.yaw_moment + p_.chirp_amplitude * std::cos(phase);
 }
 
-RolloutResult RunExcitation(const Scenario& scenario, const ExcitationParams& params, Log* log) {
+RolloutResult RunExcitation(const Scenario& scenario,
+                            const ExcitationParams& params,
+                            Log* log,
+                            const std::function<void(double)>& progress) {
   params.Validate();
   SimConfig sim = scenario.sim;
   sim.duration = params.duration;
@@ -84,6 +87,7 @@ RolloutResult RunExcitation(const Scenario& scenario, const ExcitationParams& pa
   run.sim = sim;
   SimOptions opt;
   opt.log = log;
+  opt.progress = progress;
   return Simulate(run, &controller, opt);
 }
 

@@ -813,7 +813,23 @@ void CheckLogsHoldTheInputs(const std::vector<IdentLog>& logs, const FitOptions&
   }
 }
 
-FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& initial, const FitOptions& options) {
+// reports each solver iteration to the caller
+class IterationReporter final : public ceres::IterationCallback {
+ public:
+  explicit IterationReporter(const std::function<void(int, double)>& f) : f_(f) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    f_(s.iteration, s.cost);
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const std::function<void(int, double)>& f_;
+};
+
+FitResult FitVehicle(const std::vector<IdentLog>& logs,
+                     const VehicleParams& initial,
+                     const FitOptions& options,
+                     const std::function<void(int iteration, double cost)>& on_iteration) {
   const std::vector<bool> fixed = CheckInputs(logs, initial, options);
   const ResidualSettings settings = SettingsOf(initial, options);
   const FitLayout layout = options.layout();
@@ -833,7 +849,9 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& ini
   std::vector<const ceres::CostFunction*> costs;
   FitResult out;
   out.free_parameters = BuildProblem(&windows, settings, fixed, options.anchor, &block, &problem, &costs);
-  const ceres::Solver::Options sopt = SolverOptions(options, out.free_parameters, &windows, block.data());
+  ceres::Solver::Options sopt = SolverOptions(options, out.free_parameters, &windows, block.data());
+  IterationReporter reporter(on_iteration);
+  if (on_iteration) sopt.callbacks.push_back(&reporter);
   ceres::Solver::Summary summary;
   {
     const QuietSolver quiet(!options.verbose);

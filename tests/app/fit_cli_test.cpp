@@ -52,6 +52,23 @@ TEST(FitCliTest, ExciteThenFitWritesAVehicleAndAStampedReport) {
   EXPECT_EQ(run.code, 0) << run.out;
 }
 
+// the long identification commands show progress on stderr like the others, and -q silences it
+TEST(FitCliTest, ExciteAndFitShowProgressOnRequestAndNoneWithQuiet) {
+  const std::string log = Tmp("p.csv");
+  Result r = RunAuvtune("excite table1 --duration 12 --progress --out " + log);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("excite/table1 100 %"), std::string::npos) << r.out;
+  r = RunAuvtune("excite table1 --duration 12 -q --out " + log);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out.find('%'), std::string::npos) << r.out;
+  r = RunAuvtune("fit " + log + " --progress --initial-factor 1.2 --out " + Tmp("v.json"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("fit: iteration 1 of at most 100, cost"), std::string::npos) << r.out;
+  r = RunAuvtune("fit " + log + " -q --initial-factor 1.2 --out " + Tmp("v.json"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out.find("fit: iteration"), std::string::npos) << r.out;
+}
+
 TEST(FitCliTest, AFailedFitWritesAValidReportOfUnestimatedParametersAndNoVehicle) {
   // a log no model can follow (one input of 1e300 N): Ceres stops with FAILURE
   std::string log = "t,x,y,z,theta,psi,u,v,w,q,r,tau1,tau2,tau3\n";

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -123,7 +124,10 @@ class ExcitationController : public Controller {
 /// Runs the manoeuvre on the scenario's plant (its vehicle, current, initial state and control
 /// period; duration from `params`; the trajectory only fills the x_d columns and the error bound is
 /// off), logging every control step into `log`. Returns the simulator's rollout (its outcome).
-RolloutResult RunExcitation(const Scenario& scenario, const ExcitationParams& params, Log* log);
+RolloutResult RunExcitation(const Scenario& scenario,
+                            const ExcitationParams& params,
+                            Log* log,
+                            const std::function<void(double)>& progress = {});
 
 /// Adds `noise` to the state columns of a log in place (deterministic for a given seed).
 /// Returns the number of outlier cells.

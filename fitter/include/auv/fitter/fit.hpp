@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -87,7 +88,11 @@ void CheckLogsHoldTheInputs(const std::vector<IdentLog>& logs, const FitOptions&
 /// coefficient and buoyancy offset are realised through B and z_G); neither is the pitch-Munk option.
 /// Throws ConfigError for unusable options (e.g. m22 fixed while m11 is fitted) or logs too short
 /// for one window.
-FitResult FitVehicle(const std::vector<IdentLog>& logs, const VehicleParams& initial, const FitOptions& options);
+/// `on_iteration`, when given, is called after every solver iteration with its number and cost.
+FitResult FitVehicle(const std::vector<IdentLog>& logs,
+                     const VehicleParams& initial,
+                     const FitOptions& options,
+                     const std::function<void(int iteration, double cost)>& on_iteration = {});
 
 /// Prediction error of a model on a (held-out) log, per channel (kFitChannelNames).
 struct PredictionError {
