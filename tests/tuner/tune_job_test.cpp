@@ -243,5 +243,35 @@ TEST(TuneObjectiveTest, ADivergedRunScoresAFinitePenaltyWorseThanAnyCompletedRun
   EXPECT_GT(v.constraints[0], 0.0);  // a diverged set violates every constraint
 }
 
+// a relative constraint on another set (the held-out validation) compares with the start gains'
+// runs on that set, not with the training start runs it does not match
+TEST(TuneObjectiveTest, RelativeConstraintsOnAnotherSetUseThatSetsStartRuns) {
+  json j = GoodJob();
+  j["constraints"] = json::array({{{"metric", "L2_tau23"}, {"max", 1.0}, {"over", "worst"}, {"relative_to_start", true}}});
+  const TuneJob job = Parse(j);
+  std::vector<ScenarioRun> training(2);
+  for (ScenarioRun& r : training) {
+    r.duration = r.t_end = 80;
+    r.metrics.L2_tau23 = 10.0;
+  }
+  training[0].scenario = "a";
+  training[1].scenario = "b";
+  const TuneObjective objective(job, 1, training);
+  std::vector<ScenarioRun> held_out(3);
+  for (std::size_t i = 0; i < held_out.size(); ++i) {
+    held_out[i].duration = held_out[i].t_end = 80;
+    held_out[i].scenario = "v" + std::to_string(i);
+    held_out[i].metrics.L2_tau23 = 20.0;
+  }
+  std::vector<ScenarioRun> tuned = held_out;
+  tuned[1].metrics.L2_tau23 = 25.0;  // 25 % more than the start on v1
+  const std::vector<ScenarioRun> start = held_out;
+  EXPECT_NEAR(objective.Evaluate(&tuned, &start).constraints[0], 0.25, 1e-12);
+  std::vector<ScenarioRun> again = held_out;
+  EXPECT_NEAR(objective.Evaluate(&again, &start).constraints[0], 0.0, 1e-12);
+  // without its own reference the set matches no training run: the penalty, not a number
+  EXPECT_EQ(objective.Evaluate(&tuned).constraints[0], job.objective.divergence_penalty);
+}
+
 }  // namespace
 }  // namespace auv::tuner

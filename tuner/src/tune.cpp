@@ -113,7 +113,8 @@ double TuneObjective::Score(const ScenarioRun& r) const {
   return std::min(s, penalty * 0.5);  // a completed run never scores worse than a diverged one
 }
 
-PointValue TuneObjective::Evaluate(std::vector<ScenarioRun>* runs) const {
+PointValue TuneObjective::Evaluate(std::vector<ScenarioRun>* runs, const std::vector<ScenarioRun>* reference) const {
+  const std::vector<ScenarioRun>& ref_runs = reference != nullptr ? *reference : start_runs_;
   std::vector<double> scores;
   int diverged = 0;
   for (ScenarioRun& r : *runs) {
@@ -133,9 +134,9 @@ PointValue TuneObjective::Evaluate(std::vector<ScenarioRun>* runs) const {
       const ScenarioRun& r = (*runs)[i];
       double x = TuneMetric(r.metrics, c.metric, r.t_end);
       if (c.relative) {
-        const bool same_set = runs->size() == start_runs_.size() && start_runs_[i].scenario == r.scenario;
-        const double ref = same_set && start_runs_[i].completed()
-                               ? TuneMetric(start_runs_[i].metrics, c.metric, start_runs_[i].t_end)
+        const bool same_set = runs->size() == ref_runs.size() && ref_runs[i].scenario == r.scenario;
+        const double ref = same_set && ref_runs[i].completed()
+                               ? TuneMetric(ref_runs[i].metrics, c.metric, ref_runs[i].t_end)
                                : std::nan("");
         x = ref > 0 ? x / ref : std::nan("");
       }
@@ -170,6 +171,7 @@ std::vector<GainsEvaluation> EvaluateResults(const TuneJob& job,
       {"start", job.start_gains}, {"tuned", std::shared_ptr<const Gains>(job.GainsWith(best_values))}};
   for (const ReferenceGains& r : job.references) gains.emplace_back(r.label, r.gains);
   std::vector<GainsEvaluation> out;
+  std::vector<ScenarioRun> start_validation;  // the reference of the relative constraints on the validation set
   for (const auto& [label, g] : gains) {
     GainsEvaluation e;
     e.label = label;
@@ -179,7 +181,8 @@ std::vector<GainsEvaluation> EvaluateResults(const TuneJob& job,
     e.training_value = objective.Evaluate(&e.training);
     if (!job.validation.empty()) {
       e.validation = RunGains(job, *g, job.validation, threads);
-      e.validation_value = objective.Evaluate(&e.validation);
+      if (label == "start") start_validation = e.validation;
+      e.validation_value = objective.Evaluate(&e.validation, &start_validation);
     }
     out.push_back(std::move(e));
   }

@@ -52,9 +52,9 @@ class TuneObjective {
   PointValue operator()(const std::vector<double>& unit_x) const;
   const std::vector<ScenarioRun>& last_runs() const { return last_runs_; }
   /// Scores runs in place and returns the objective and constraints they give. Relative
-  /// constraints compare run i with training start run i, so they apply to the training set only
-  /// (on other sets they are reported as NaN).
-  PointValue Evaluate(std::vector<ScenarioRun>* runs) const;
+  /// constraints compare run i with run i of `reference`: the start gains' runs on the same set
+  /// (default: the training start runs; a set they do not match scores the divergence penalty).
+  PointValue Evaluate(std::vector<ScenarioRun>* runs, const std::vector<ScenarioRun>* reference = nullptr) const;
   const std::vector<double>& normalizers() const { return normalizers_; }
 
  private:
