@@ -365,22 +365,12 @@ VehicleParams ExtendedVehicle() {
   return v;
 }
 
-// the start: masses and drag at 1.2x (ScaledStart), every extended term at 1.2x as well
-VehicleParams ExtendedStart(const VehicleParams& truth) {
-  VehicleParams s = ScaledStart(truth, 1.2);
-  for (double* f : {&s.Yrdot, &s.Nvdot, &s.Zqdot, &s.Mwdot, &s.Yr, &s.Nv, &s.Zq, &s.Mw, &s.Yuv, &s.Yur, &s.Zuw,
-                    &s.Zuq, &s.Muw, &s.Muq, &s.Nuv, &s.Nur}) {
-    *f *= 1.2;
-  }
-  return s;
-}
-
 TEST(FitTest, TheExtendedModelRecoversEveryCouplingCrossDampingAndLiftTermWithin1Percent) {
   const VehicleParams truth = ExtendedVehicle();
   const IdentLog log = SyntheticLog(ShortManoeuvre(30.0), SensorNoise{}, "extended", truth);
   FitOptions opt;
   opt.model = FitOptions::Model::kExtended;
-  const FitResult r = FitVehicle({log}, ExtendedStart(truth), opt);
+  const FitResult r = FitVehicle({log}, ScaledStart(truth, 1.2), opt);
   ASSERT_TRUE(r.converged) << r.solver_brief;
   const std::vector<double> want = FitVector(truth, opt.layout(), 0.0);
   ASSERT_EQ(r.parameters.size(), want.size());
@@ -403,7 +393,7 @@ TEST(FitTest, TheExtendedModelIsJudgedAdequateWhereThePaperModelIsNot) {
   EXPECT_FALSE(paper.model.adequate) << "worst " << paper.model.worst_spread_over_sigma;
   FitOptions opt;
   opt.model = FitOptions::Model::kExtended;
-  const FitResult ext = FitVehicle({log}, ExtendedStart(truth), opt);
+  const FitResult ext = FitVehicle({log}, ScaledStart(truth, 1.2), opt);
   ASSERT_TRUE(ext.converged) << ext.solver_brief;
   EXPECT_TRUE(ext.model.adequate) << "worst " << ext.model.worst_spread_over_sigma << " in "
                                   << ext.model.worst_channel;
