@@ -43,6 +43,7 @@ add_library(auv_core
     src/simulator.cpp
     src/suite_run.cpp
     src/trajectory.cpp
+    src/waypoint_path.cpp
     src/vehicle_model.cpp
     "${_embedded_cpp}")
 add_library(auvtune::core ALIAS auv_core)

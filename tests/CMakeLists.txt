@@ -23,6 +23,7 @@ auv_test_executable(core_tests
     core/vehicle_model_test.cpp
     core/current_test.cpp
     core/trajectory_test.cpp
+    core/waypoint_path_test.cpp
     core/integrator_test.cpp
     core/error_system_test.cpp
     core/metrics_test.cpp

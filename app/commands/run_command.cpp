@@ -95,6 +95,7 @@ int Run(const RunArgs& a) {
   rec.message = res.message;
   rec.t_end = res.t_end;
   rec.metrics = res.metrics;
+  rec.legs = res.legs;
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   if (csv) csv->Commit();

@@ -163,9 +163,11 @@ Scenario ParseScenarioSource(const Source& src) {
   }
   if (const JsonView v = r.Take("current"); v.exists()) io::ReadStruct(v, src.Root().At("current"), &sc.current);
   if (const JsonView v = r.Take("trajectory"); v.exists()) {
+    // a waypoint mission replaces the paper's segments (giving both is an error of Validate)
+    if (v.member("waypoints").exists() || v.member("survey").exists()) sc.trajectory.segments.clear();
     io::ReadStruct(v, src.Root().At("trajectory"), &sc.trajectory);
     try {
-      Trajectory check(sc.trajectory);  // blends longer than their segment are found here
+      Trajectory check(sc.trajectory);  // blends longer than their segment, and mission geometry, are found here
     } catch (const ConfigError& e) {
       throw e.Within(src.display, "/trajectory");
     }

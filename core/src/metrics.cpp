@@ -1,5 +1,6 @@
 #include "auv/metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -39,6 +40,13 @@ void MetricsConfig::Validate() const {
                       "window must satisfy lo < hi",
                       "metrics");
   }
+  if (!(track_window[0] < track_window[1])) {
+    throw ConfigError("",
+                      "/track_window",
+                      "[" + FormatNumber(track_window[0]) + ", " + FormatNumber(track_window[1]) + "]",
+                      "window must satisfy lo < hi",
+                      "metrics");
+  }
   if (!(e_b_window[0] < e_b_window[1])) {
     throw ConfigError("",
                       "/e_b_window",
@@ -48,9 +56,72 @@ void MetricsConfig::Validate() const {
   }
 }
 
-MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config) : config_(config) { config_.Validate(); }
+void CheckTrackLegs(const MetricsConfig& config, const std::vector<Leg>& legs) {
+  for (std::size_t i = 0; i < config.track_legs.size(); ++i) {
+    const std::string& name = config.track_legs[i];
+    bool found = false;
+    std::string known;
+    for (const Leg& l : legs) {
+      found = found || l.name == name;
+      known += (known.empty() ? "" : ", ") + l.name;
+    }
+    if (!found) {
+      throw ConfigError(
+          "", "/track_legs/" + std::to_string(i), "\"" + name + "\"", "names no leg; the legs are: " + known, "metrics");
+    }
+  }
+}
 
-void MetricsAccumulator::Add(double t, double e, const Eigen::Vector3d& tau) {
+void MetricsAccumulator::Track::Add(double c, double a, double d) {
+  ++n;
+  sum_c2 += c * c;
+  sum_a2 += a * a;
+  sum_d2 += d * d;
+  max_c = std::max(max_c, std::abs(c));
+  max_a = std::max(max_a, std::abs(a));
+  max_d = std::max(max_d, std::abs(d));
+}
+
+MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config, const std::vector<Leg>& legs, double period)
+    : config_(config), legs_(legs), leg_tracks_(legs.size()), period_(period) {
+  config_.Validate();
+  CheckTrackLegs(config_, legs_);
+  // the track intervals: the chosen legs (or their straight parts) within track_window; without
+  // legs, the window alone
+  const double lo = config_.track_window[0], hi = config_.track_window[1];
+  if (legs_.empty()) {
+    track_.emplace_back(lo, hi);
+    return;
+  }
+  for (const Leg& l : legs_) {
+    const bool chosen = config_.track_legs.empty() ||
+                        std::find(config_.track_legs.begin(), config_.track_legs.end(), l.name) !=
+                            config_.track_legs.end();
+    if (!chosen) continue;
+    const double a = std::max(lo, config_.track_straight_only ? l.straight_t0 : l.t0);
+    const double b = std::min(hi, config_.track_straight_only ? l.straight_t1 : l.t1);
+    if (a < b) track_.emplace_back(a, b);
+  }
+}
+
+void MetricsAccumulator::Add(const MetricSample& s) {
+  AddNorm(s.t, s.error.norm(), s.tau);
+  const double c = std::cos(s.heading), sn = std::sin(s.heading);
+  const double along = c * s.error.x() + sn * s.error.y();
+  const double cross = -sn * s.error.x() + c * s.error.y();
+  const double depth = s.error.z();
+  energy_ += std::abs(s.tau[0] * s.u) * period_;
+  // legs and track intervals advance with time (samples come in time order); a leg is [t0, t1)
+  while (leg_cursor_ + 1 < legs_.size() && s.t >= legs_[leg_cursor_].t1) ++leg_cursor_;
+  if (!legs_.empty() && s.t >= legs_[leg_cursor_].t0) leg_tracks_[leg_cursor_].Add(cross, along, depth);
+  constexpr double kTol = 1e-9;
+  while (track_cursor_ < track_.size() && s.t > track_[track_cursor_][1] + kTol) ++track_cursor_;
+  if (track_cursor_ < track_.size() && s.t >= track_[track_cursor_][0] - kTol) track_all_.Add(cross, along, depth);
+}
+
+void MetricsAccumulator::Add(double t, double e, const Eigen::Vector3d& tau) { AddNorm(t, e, tau); }
+
+void MetricsAccumulator::AddNorm(double t, double e, const Eigen::Vector3d& tau) {
   // sample times are k * period; a tiny tolerance keeps window ends inclusive
   constexpr double kTol = 1e-9;
   if (n_ == 0) first_t_ = t;
@@ -58,10 +129,13 @@ void MetricsAccumulator::Add(double t, double e, const Eigen::Vector3d& tau) {
   sum_e2_ += e * e;
   sum_tau1_ += tau[0] * tau[0];
   sum_tau23_ += tau[1] * tau[1] + tau[2] * tau[2];
+  sum_tau2_ += tau[1] * tau[1];
+  sum_tau3_ += tau[2] * tau[2];
   if (e > max_e_) max_e_ = e;
   if (t >= config_.e_l_window[0] - kTol && t <= config_.e_l_window[1] + kTol && e > max_el_) max_el_ = e;
   if (t >= config_.e_b_window[0] - kTol && t <= config_.e_b_window[1] + kTol && e > max_eb_) max_eb_ = e;
   if (e > config_.settle_band) {
+    ++outside_;
     any_outside_ = true;
     last_outside_ = t;
   }
@@ -75,6 +149,8 @@ Metrics MetricsAccumulator::Result() const {
   if (n_ == 0) {
     m.e_l = m.e_b = m.E_2 = m.L2_tau1 = m.L2_tau23 = m.max_error = m.final_error = m.settling_time = nan;
     m.sat_thrust = m.sat_pitch_fin = m.sat_yaw_fin = nan;
+    m.cross_track_rms = m.cross_track_max = m.along_track_rms = m.along_track_max = nan;
+    m.depth_error_rms = m.depth_error_max = m.time_outside_band = m.L2_tau2 = m.L2_tau3 = m.energy = nan;
     return m;
   }
   const double n = static_cast<double>(n_);
@@ -85,6 +161,22 @@ Metrics MetricsAccumulator::Result() const {
   m.L2_tau23 = std::sqrt(sum_tau23_ / n);
   m.max_error = max_e_;
   m.final_error = last_e_;
+  m.L2_tau2 = std::sqrt(sum_tau2_ / n);
+  m.L2_tau3 = std::sqrt(sum_tau3_ / n);
+  m.time_outside_band = static_cast<double>(outside_) / n;
+  m.energy = energy_ / 1000.0;
+  if (track_all_.n > 0) {
+    const double nt = static_cast<double>(track_all_.n);
+    m.cross_track_rms = std::sqrt(track_all_.sum_c2 / nt);
+    m.along_track_rms = std::sqrt(track_all_.sum_a2 / nt);
+    m.depth_error_rms = std::sqrt(track_all_.sum_d2 / nt);
+    m.cross_track_max = track_all_.max_c;
+    m.along_track_max = track_all_.max_a;
+    m.depth_error_max = track_all_.max_d;
+  } else {
+    m.cross_track_rms = m.cross_track_max = m.along_track_rms = m.along_track_max = nan;
+    m.depth_error_rms = m.depth_error_max = nan;
+  }
   m.sat_thrust = static_cast<double>(sat_[0]) / n;
   m.sat_pitch_fin = static_cast<double>(sat_[1]) / n;
   m.sat_yaw_fin = static_cast<double>(sat_[2]) / n;
@@ -97,6 +189,26 @@ Metrics MetricsAccumulator::Result() const {
     m.settling_time = last_outside_;
   }
   return m;
+}
+
+std::vector<LegMetrics> MetricsAccumulator::LegResults() const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<LegMetrics> out;
+  for (std::size_t i = 0; i < legs_.size(); ++i) {
+    const Track& tr = leg_tracks_[i];
+    LegMetrics l{legs_[i].name, legs_[i].t0, legs_[i].t1, tr.n, nan, nan, nan, nan, nan, nan};
+    if (tr.n > 0) {
+      const double n = static_cast<double>(tr.n);
+      l.cross_track_rms = std::sqrt(tr.sum_c2 / n);
+      l.along_track_rms = std::sqrt(tr.sum_a2 / n);
+      l.depth_error_rms = std::sqrt(tr.sum_d2 / n);
+      l.cross_track_max = tr.max_c;
+      l.along_track_max = tr.max_a;
+      l.depth_error_max = tr.max_d;
+    }
+    out.push_back(l);
+  }
+  return out;
 }
 
 }  // namespace auv

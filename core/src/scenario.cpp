@@ -11,6 +11,11 @@ void Scenario::Validate() const {
   trajectory.Validate();
   sim.Validate();
   metrics.Validate();
+  try {
+    if (!metrics.track_legs.empty()) CheckTrackLegs(metrics, Trajectory(trajectory).legs());
+  } catch (const ConfigError& e) {
+    throw e.Within("", "/metrics");
+  }
   actuators.Validate();
   sensors.Validate(sim.control_period);
   if (!(std::abs(initial.theta_deg) < sim.max_pitch_deg)) {

@@ -97,7 +97,7 @@ RolloutResult Simulate(const Plant& plant,
   Sensors sensors(sensor_params, dt);
 
   RolloutResult result;
-  MetricsAccumulator acc(metrics_config);
+  MetricsAccumulator acc(metrics_config, trajectory.legs(), dt);
   const std::vector<std::string>& signals = controller->signal_names();
   const std::vector<std::string> plant_columns = PlantLogColumns(plant, sensor_params);
   const std::size_t n_plant = plant_columns.size();
@@ -209,7 +209,7 @@ RolloutResult Simulate(const Plant& plant,
       applied = tau;
       acc.AddSaturation(false, false, false);
     }
-    acc.Add(t, err, applied);
+    acc.Add(MetricSample{t, x.segment<3>(kX) - ref.position, ref.heading, x[kU], applied});
     result.t_end = t;
     result.steps = k;
     if (options.log && (k % options.log_every == 0 || k == n_steps)) record(t, err, true);
@@ -240,6 +240,7 @@ RolloutResult Simulate(const Plant& plant,
   }
   if (options.progress) options.progress(1.0);
   result.metrics = acc.Result();
+  result.legs = acc.LegResults();
   return result;
 }
 

@@ -66,6 +66,7 @@ CompareResult RunSuite(const Suite& suite, const CompareOptions& options) {
       t.record.message = r.message;
       t.record.t_end = r.t_end;
       t.record.metrics = r.metrics;
+      t.record.legs = r.legs;
     } catch (const std::exception& e) {
       errors[i] = e.what();
     }

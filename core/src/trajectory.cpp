@@ -2,14 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "auv/smootherstep.hpp"
 
 namespace auv {
 namespace {
-
-// smootherstep S(x) = 6x^5 - 15x^4 + 10x^3 on [0, 1], its derivative and its integral from 0
-double Smoother(double x) { return x * x * x * (x * (6.0 * x - 15.0) + 10.0); }
-double SmootherRate(double x) { return 30.0 * x * x * (x - 1.0) * (x - 1.0); }
-double SmootherIntegral(double x) { return x * x * x * x * (x * (x - 3.0) + 2.5); }
 
 // sin(a) / a, accurate near 0
 double Sinc(double a) {
@@ -41,10 +39,45 @@ TrajectoryParams TrajectoryParams::Paper() {
   return p;
 }
 
+std::vector<Waypoint> TrajectoryParams::MissionWaypoints() const {
+  std::vector<Waypoint> w = waypoints;
+  const std::vector<Waypoint> s = survey.Expand();
+  if (!w.empty() && !s.empty()) {
+    Waypoint first = s.front();
+    first.leg = "to_survey";
+    w.push_back(first);
+    w.insert(w.end(), s.begin() + 1, s.end());
+  } else if (!s.empty()) {
+    w = s;
+  }
+  return w;
+}
+
 void TrajectoryParams::Validate() const {
   TrajectoryParams copy = *this;
   CheckFieldRules(copy, "trajectory");
-  if (segments.empty()) throw ConfigError("", "/segments", "[]", "must hold at least one segment", "trajectory");
+  if (is_mission()) {
+    if (!segments.empty()) {
+      throw ConfigError("",
+                        "/segments",
+                        std::to_string(segments.size()) + " segments",
+                        "give either segments or a waypoint mission (waypoints, survey), not both",
+                        "trajectory");
+    }
+    return;  // the mission's own rules are checked by building it (WaypointPath)
+  }
+  if (segments.empty()) {
+    throw ConfigError(
+        "", "/segments", "[]", "must hold at least one segment (or give waypoints or a survey)", "trajectory");
+  }
+  if (mission.end != MissionEnd::kContinue) {
+    throw ConfigError("",
+                      "/end",
+                      std::string("\"") + kMissionEndNames[static_cast<int>(mission.end)] + "\"",
+                      "segments end by continuing their last segment (\"continue\"); hold, loiter and stop need a "
+                      "waypoint mission",
+                      "trajectory");
+  }
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const TrajectorySegment& s = segments[i];
     const std::string at = "/segments/" + std::to_string(i);
@@ -74,6 +107,13 @@ void TrajectoryParams::Validate() const {
 
 Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) {
   params_.Validate();
+  if (params_.is_mission()) {
+    path_ = std::make_shared<const WaypointPath>(
+        params_.MissionWaypoints(), params_.speed, params_.mission, params_.waypoints.size());
+    legs_ = path_->legs();
+    end_time_ = path_->end_time();
+    return;
+  }
   const double U = params_.speed;
   double t = 0.0;
   Eigen::Vector3d p = params_.start;
@@ -90,6 +130,25 @@ Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) {
       duration = (s.angle_deg * M_PI / 180.0) / (uh * std::abs(k));
     }
     const double blend = (i == 0) ? 0.0 : s.blend;
+    Leg leg{s.name.empty() ? "segment" + std::to_string(i + 1) : s.name, t, t + duration, t + duration, t + duration};
+    if (s.type == TrajectorySegment::Type::kStraight) leg.straight_t0 = t + blend;
+    for (const Leg& other : legs_) {
+      if (other.name == leg.name) {
+        throw ConfigError("",
+                          "/segments/" + std::to_string(i) + "/name",
+                          "\"" + leg.name + "\"",
+                          "leg names must be unique: an earlier segment has it",
+                          "trajectory");
+      }
+    }
+    if (leg.name == "end") {
+      throw ConfigError("",
+                        "/segments/" + std::to_string(i) + "/name",
+                        "\"end\"",
+                        "\"end\" names the part after the last segment",
+                        "trajectory");
+    }
+    legs_.push_back(leg);
     if (blend > duration) {
       throw ConfigError("",
                         "/segments/" + std::to_string(i) + "/blend",
@@ -128,6 +187,12 @@ Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) {
     v_prev = vz;
   }
   end_time_ = t;
+  const bool straight_end = k_prev == 0.0;
+  legs_.push_back(Leg{"end",
+                      t,
+                      std::numeric_limits<double>::infinity(),
+                      straight_end ? t : 0.0,
+                      straight_end ? std::numeric_limits<double>::infinity() : 0.0});
   // beyond the last segment its rates continue
   phases_.push_back(Phase{t,
                           std::numeric_limits<double>::infinity(),
@@ -233,6 +298,7 @@ void Trajectory::PositionHeading(
 }
 
 double Trajectory::Heading(double t) const {
+  if (path_) return path_->Heading(t);
   Eigen::Vector3d p;
   double psi, sn, cs;
   PositionHeading(PhaseAt(t), t, &p, &psi, &sn, &cs);
@@ -240,6 +306,10 @@ double Trajectory::Heading(double t) const {
 }
 
 void Trajectory::Evaluate(double t, Reference* ref) const {
+  if (path_) {
+    path_->Evaluate(t, ref);
+    return;
+  }
   const Phase& ph = PhaseAt(t);
   double psi, s, c;
   PositionHeading(ph, t, &ref->position, &psi, &s, &c);
@@ -250,6 +320,7 @@ void Trajectory::Evaluate(double t, Reference* ref) const {
   const double psi_dot = uh * r.kappa;
   ref->velocity = Eigen::Vector3d(uh * c, uh * s, r.vz);
   ref->acceleration = Eigen::Vector3d(uh_dot * c - uh * psi_dot * s, uh_dot * s + uh * psi_dot * c, r.vz_dot);
+  ref->heading = psi;
 }
 
 }  // namespace auv

@@ -1,5 +1,6 @@
 #include "auv/report/run_report.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "auv/config_io.hpp"
@@ -26,6 +27,22 @@ Json RunReportJson(const RunRecord& r) {
   j["message"] = Json(r.message);
   j["t_end"] = Json(r.t_end);
   j["metrics"] = MetricsJson(r.metrics);
+  // per leg: its times and track metrics (null where the run did not reach it)
+  Json legs = Json::Array();
+  auto num = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
+  for (const LegMetrics& l : r.legs) {
+    legs.Push(Json::Object({{"name", Json(l.name)},
+                            {"t0", num(l.t0)},
+                            {"t1", num(l.t1)},
+                            {"samples", Json(l.samples)},
+                            {"cross_track_rms", num(l.cross_track_rms)},
+                            {"cross_track_max", num(l.cross_track_max)},
+                            {"along_track_rms", num(l.along_track_rms)},
+                            {"along_track_max", num(l.along_track_max)},
+                            {"depth_error_rms", num(l.depth_error_rms)},
+                            {"depth_error_max", num(l.depth_error_max)}}));
+  }
+  j["legs"] = legs;
   return j;
 }
 

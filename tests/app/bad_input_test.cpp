@@ -64,6 +64,10 @@ json PaperVehicle() {
   return v;
 }
 
+// a waypoint mission of these waypoints that holds its heading at the end
+json Mission(const json& waypoints) { return {{"waypoints", waypoints}, {"end", "hold"}}; }
+const json kSquare = {{{"at", {0, 0, 5}}}, {{"at", {100, 0, 5}}}, {{"at", {100, 100, 5}}}, {{"at", {0, 100, 5}}}};
+
 void ScenarioCases(std::vector<BadInput>* out) {
   struct P {
     const char* name;
@@ -177,6 +181,44 @@ void ScenarioCases(std::vector<BadInput>* out) {
       {"sensors_negative_fix_period",
        With(kScenario, "/sensors", {{"enabled", true}, {"position_fix_period", -1}}),
        "/sensors/position_fix_period: must be finite and >= 0"},
+      // waypoint missions and their metric windows
+      {"mission_one_waypoint",
+       With(kScenario, "/trajectory", Mission({{{"at", {0, 0, 5}}}})),
+       "/trajectory/waypoints: a mission needs at least two waypoints"},
+      {"mission_repeated_waypoint",
+       With(kScenario, "/trajectory", Mission({{{"at", {0, 0, 5}}}, {{"at", {0, 0, 8}}}})),
+       "/trajectory/waypoints/1/at: repeats waypoint 0 in north and east"},
+      {"mission_turn_radius_does_not_fit",
+       With(With(kScenario, "/trajectory", Mission(kSquare)), "/trajectory/turn_radius", 80),
+       "/trajectory/waypoints/1/at: turn_radius 80 m does not fit"},
+      {"mission_path_angle",
+       With(kScenario, "/trajectory", Mission({{{"at", {0, 0, 5}}}, {{"at", {20, 0, 25}}}})),
+       "/trajectory/waypoints/1/at: leg leg1 climbs or dives steeper than max_path_angle_deg = 20"},
+      {"mission_leg_name_twice",
+       With(kScenario,
+            "/trajectory",
+            Mission({{{"at", {0, 0, 5}}}, {{"at", {100, 0, 5}}, {"leg", "a"}}, {{"at", {200, 0, 5}}, {"leg", "a"}}})),
+       "/trajectory/waypoints/2/leg: leg names must be unique"},
+      {"mission_no_end",
+       With(kScenario, "/trajectory", Without(Mission(kSquare), "/end")),
+       "/trajectory/end: a waypoint mission must say how it ends: hold | loiter | stop"},
+      {"mission_and_segments",
+       With(kScenario,
+            "/trajectory",
+            With(Mission(kSquare), "/segments", {{{"type", "straight"}, {"duration", 10}}})),
+       "/trajectory/segments: give either segments or a waypoint mission"},
+      {"mission_survey_without_lines",
+       With(kScenario, "/trajectory", {{"survey", {{"corner", {0, 0, 5}}}}, {"end", "hold"}}),
+       "/trajectory/survey/lines: required field is missing"},
+      {"segments_stop_end",
+       With(kScenario, "/trajectory/end", "stop"),
+       "/trajectory/end: segments end by continuing their last segment"},
+      {"metrics_unknown_leg",
+       With(With(kScenario, "/trajectory", Mission(kSquare)), "/metrics/track_legs", {"leg1", "north"}),
+       "/metrics/track_legs/1: names no leg; the legs are: leg1, leg2, leg3, end"},
+      {"metrics_track_window_reversed",
+       With(kScenario, "/metrics/track_window", {10, 5}),
+       "/metrics/track_window: window must satisfy lo < hi"},
       {"vehicle_mass_matrix_not_positive_definite",
        With(With(kScenario, "/vehicle", PaperVehicle()), "/vehicle/Yrdot", 500.0),
        "/vehicle/Yrdot: makes the sway-yaw block of the mass matrix not positive definite"},

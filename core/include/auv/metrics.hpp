@@ -5,18 +5,26 @@
 /// metric names, units and meanings from MetricTable().
 
 #include <Eigen/Core>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "auv/fields.hpp"
+#include "auv/waypoint_path.hpp"
 
 namespace auv {
 
-/// Evaluation windows. Windows are closed intervals [lo, hi] of simulation time.
+/// Evaluation windows. Windows are closed intervals [lo, hi] of simulation time. The track
+/// metrics (cross-track, along-track, depth) cover the samples of `track_window` that lie in the
+/// legs named by `track_legs` (all legs when empty), on their straight parts only if
+/// `track_straight_only`.
 struct MetricsConfig {
   Eigen::Vector2d e_l_window{1900.0, 2200.0};  // s, straight-line window for e_l
   Eigen::Vector2d e_b_window{450.0, 650.0};    // s, spiral window for e_b
   double settle_band{0.5};                     // m, settling time: last exit from |e| <= band
+  Eigen::Vector2d track_window{0.0, 1e9};      // s, times of the track metrics
+  std::vector<std::string> track_legs;         // legs of the track metrics; empty: every leg
+  bool track_straight_only{false};             // only the legs' straight parts
 
   /// Throws ConfigError unless lo < hi for both windows and the band is positive.
   void Validate() const;
@@ -24,7 +32,18 @@ struct MetricsConfig {
   void VisitFields(FieldVisitor& v) {
     v.Field("e_l_window", &e_l_window, NonNegative(), "s", "[lo, hi] window of e_l (max |e| on the straight line)");
     v.Field("e_b_window", &e_b_window, NonNegative(), "s", "[lo, hi] window of e_b (max |e| on the spiral)");
-    v.Field("settle_band", &settle_band, Positive(), "m", "settling time = last sample with |e| above this band");
+    v.Field("settle_band",
+            &settle_band,
+            Positive(),
+            "m",
+            "settling time = last sample with |e| above this band; time_outside_band counts the samples above it");
+    v.Field("track_window", &track_window, NonNegative(), "s", "[lo, hi] times of the track metrics");
+    v.Texts("track_legs",
+            &track_legs,
+            "names of the legs (segments or waypoint legs, or \"end\") of the track metrics; empty: all");
+    v.Flag("track_straight_only",
+           &track_straight_only,
+           "track metrics on the legs' straight parts only (no turns, blends or joint windows)");
   }
 };
 
@@ -44,6 +63,16 @@ struct MetricsConfig {
     false,                                                                                                   \
     "time of the last sample with |e| above metrics/settle_band (the first sample if none; null: still "     \
     "outside at the end)")                                                                                   \
+  X(cross_track_rms, "m", 4, false, "RMS of the horizontal error across the path heading (track metrics window)") \
+  X(cross_track_max, "m", 4, false, "max |cross-track error| (track metrics window)")                        \
+  X(along_track_rms, "m", 4, false, "RMS of the horizontal error along the path heading (track metrics window)") \
+  X(along_track_max, "m", 4, false, "max |along-track error| (track metrics window)")                        \
+  X(depth_error_rms, "m", 4, false, "RMS of z - z_d (track metrics window)")                                 \
+  X(depth_error_max, "m", 4, false, "max |z - z_d| (track metrics window)")                                  \
+  X(time_outside_band, "-", 3, false, "fraction of the samples with |e| above metrics/settle_band")          \
+  X(L2_tau2, "N m", 2, false, "RMS of tau_2 (pitch moment effort)")                                          \
+  X(L2_tau3, "N m", 2, false, "RMS of tau_3 (yaw moment effort)")                                            \
+  X(energy, "kJ", 2, false, "propulsion energy proxy: integral of |tau_1 u| dt")                           \
   X(sat_thrust, "-", 3, false, "fraction of the samples with the thrust command beyond its range")           \
   X(sat_pitch_fin, "-", 3, false, "fraction of the samples with the stern planes at an angle or rate limit") \
   X(sat_yaw_fin, "-", 3, false, "fraction of the samples with the rudders at an angle or rate limit")
@@ -54,6 +83,15 @@ struct Metrics {
   AUV_METRICS(AUV_METRIC_MEMBER)
 #undef AUV_METRIC_MEMBER
   long samples{0};  // number of samples
+};
+
+/// The track metrics of one leg (all of its samples; NaN for a leg the run did not reach).
+struct LegMetrics {
+  std::string name;
+  double t0{0}, t1{0};  // s, the leg's times
+  long samples{0};
+  double cross_track_rms{0}, cross_track_max{0}, along_track_rms{0}, along_track_max{0};
+  double depth_error_rms{0}, depth_error_max{0};
 };
 
 /// One metric of the table.
@@ -75,11 +113,27 @@ const MetricInfo* FindMetric(std::string_view name);
 /// "e_l, e_b, ..." (for messages); `paper_only`: the paper's five.
 std::string MetricNames(bool paper_only = false);
 
+/// Throws ConfigError ("/track_legs/N") unless every name of config.track_legs is one of `legs`.
+void CheckTrackLegs(const MetricsConfig& config, const std::vector<Leg>& legs);
+
+/// One sample of a run: time, position error eta_1 - eta_1d, path heading, surge speed, applied input.
+struct MetricSample {
+  double t{0};                                       // s
+  Eigen::Vector3d error{Eigen::Vector3d::Zero()};   // m, NED
+  double heading{0};                                 // rad, psi_ref
+  double u{0};                                       // m/s
+  Eigen::Vector3d tau{Eigen::Vector3d::Zero()};     // N, N m, N m
+};
+
 /// Streaming accumulator; Add() is allocation-free and called once per control step.
 class MetricsAccumulator {
  public:
-  explicit MetricsAccumulator(const MetricsConfig& config);
-  /// CAUTION: hot loop. One sample: time (s), position-error norm (m), applied input.
+  /// `legs`: the trajectory's (for the track window and the per-leg metrics); `period`: the
+  /// sample spacing (s), for the energy integral.
+  MetricsAccumulator(const MetricsConfig& config, const std::vector<Leg>& legs = {}, double period = 0.0);
+  /// CAUTION: hot loop. One sample.
+  void Add(const MetricSample& s);
+  /// CAUTION: hot loop. A sample with only the error norm known (no track metrics, no energy).
   void Add(double t, double error_norm, const Eigen::Vector3d& tau);
   /// CAUTION: hot loop. Whether each actuator is saturated at this sample (once per Add).
   void AddSaturation(bool thrust, bool pitch_fin, bool yaw_fin) {
@@ -88,10 +142,26 @@ class MetricsAccumulator {
     sat_[2] += yaw_fin;
   }
   Metrics Result() const;
+  /// The per-leg track metrics, in leg order.
+  std::vector<LegMetrics> LegResults() const;
 
  private:
+  struct Track {
+    long n{0};
+    double sum_c2{0}, sum_a2{0}, sum_d2{0}, max_c{0}, max_a{0}, max_d{0};
+    void Add(double c, double a, double d);
+  };
+  void AddNorm(double t, double e, const Eigen::Vector3d& tau);
+
   MetricsConfig config_;
-  double sum_e2_{0}, sum_tau1_{0}, sum_tau23_{0};
+  std::vector<Leg> legs_;
+  std::vector<Eigen::Vector2d> track_;  // time intervals of the track metrics, in order
+  std::vector<Track> leg_tracks_;
+  Track track_all_;
+  std::size_t leg_cursor_{0}, track_cursor_{0};
+  double period_{0}, energy_{0};
+  long outside_{0};
+  double sum_e2_{0}, sum_tau1_{0}, sum_tau23_{0}, sum_tau2_{0}, sum_tau3_{0};
   double max_el_{-1}, max_eb_{-1}, max_e_{0}, last_e_{0};
   double last_outside_{-1};  // s, last time |e| > band; -1: never
   double first_t_{0};

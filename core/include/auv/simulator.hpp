@@ -79,6 +79,7 @@ struct RolloutResult {
   double t_end{0};      // s, time of the last sample
   long steps{0};        // control steps taken
   Metrics metrics;      // over the samples taken (also after a divergence)
+  std::vector<LegMetrics> legs;  // the track metrics of each leg of the trajectory
   bool diverged() const { return outcome != Outcome::kCompleted; }
 };
 

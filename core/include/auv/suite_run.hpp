@@ -27,6 +27,7 @@ struct RunRecord {
   std::string message;  // divergence reason
   double t_end{0};      // s
   Metrics metrics;
+  std::vector<LegMetrics> legs;  // the track metrics of each leg
   double wall_time_s{0};  // s, wall-clock time of the simulation
 };
 

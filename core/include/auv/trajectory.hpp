@@ -1,21 +1,26 @@
 #pragma once
 /// @file trajectory.hpp
-/// Time-parameterised C^2 reference trajectories built from blended segments (SPEC 7.3).
+/// Time-parameterised C^2 reference trajectories: blended segments (SPEC 7.3) or a waypoint mission
+/// (waypoint_path.hpp).
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "auv/fields.hpp"
+#include "auv/waypoint_path.hpp"
 
 namespace auv {
 
-/// Desired position eta_1d (m, NED), velocity and acceleration at one time.
+/// Desired position eta_1d (m, NED), velocity and acceleration at one time, and the path heading
+/// (which stays defined where the reference is at rest).
 struct Reference {
   Eigen::Vector3d position{Eigen::Vector3d::Zero()};
   Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};
   Eigen::Vector3d acceleration{Eigen::Vector3d::Zero()};
+  double heading{0.0};  // rad, path heading psi_ref (unwrapped)
 };
 
 /// One segment: constant horizontal curvature and constant vertical rate at constant total speed U.
@@ -38,6 +43,7 @@ struct TrajectorySegment {
   double angle_deg{0.0};                   // deg, heading change of a turn (used when duration is 0)
   double vertical_rate{0.0};               // m/s, z_dot (positive = descending)
   double blend{0.0};                       // s, C^2 transition from the previous segment (ignored for the first)
+  std::string name;                        // leg name; empty: "segmentK" (K from 1)
 
   /// Signed horizontal curvature (1/m): + for right turns.
   double curvature() const;
@@ -50,14 +56,25 @@ struct TrajectorySegment {
     v.Field("angle_deg", &angle_deg, Closed(0.0, 36000.0), "deg", "turn angle; sets the duration when duration is 0");
     v.Field("vertical_rate", &vertical_rate, AnyFinite(), "m/s", "z_dot, positive descending (|.| < speed)");
     v.Field("blend", &blend, Closed(0.0, 1e5), "s", "smootherstep transition at the segment start");
+    v.Text("name", &name, "leg name of the segment (default segmentK), for metric windows and reports");
   }
 };
 
+/// Either segments (time-based, from `start` along `heading_deg`) or a waypoint mission: `waypoints`,
+/// then the `survey`'s, with the mission fields of WaypointOptions.
 struct TrajectoryParams {
   double speed{1.5};                     // m/s, total path speed U = |eta_1d_dot|
-  Eigen::Vector3d start{0.0, 0.0, 5.0};  // m, eta_1d(0)
-  double heading_deg{0.0};               // deg, initial path heading
+  Eigen::Vector3d start{0.0, 0.0, 5.0};  // m, eta_1d(0) (segments)
+  double heading_deg{0.0};               // deg, initial path heading (segments)
   std::vector<TrajectorySegment> segments;
+  std::vector<Waypoint> waypoints;
+  Survey survey;
+  WaypointOptions mission;
+
+  /// Whether this is a waypoint mission (waypoints or a survey given).
+  bool is_mission() const { return !waypoints.empty() || survey.given(); }
+  /// The mission's waypoints: `waypoints`, then the survey's.
+  std::vector<Waypoint> MissionWaypoints() const;
 
   /// The paper trajectory (SPEC 7.3): right helix R = 50 m descending at 0.1 m/s for 900 s,
   /// C^2 blend over 900-1000 s, level straight line to 2200 s.
@@ -73,6 +90,15 @@ struct TrajectoryParams {
               &segments,
               "Trajectory segment (`trajectory/segments/N`)",
               "the segments in order (replaces the paper's list when given)");
+    v.Objects("waypoints",
+              &waypoints,
+              "Waypoint (`trajectory/waypoints/N`)",
+              "a waypoint mission: the waypoints in order (instead of segments)");
+    v.Object("survey",
+             &survey,
+             "Survey (`trajectory/survey`)",
+             "a lawnmower survey expanding to waypoints (after `waypoints`, if any)");
+    mission.VisitFields(v);
   }
 };
 
@@ -90,8 +116,10 @@ class Trajectory {
 
   /// Path heading psi_ref(t) (rad, unwrapped).
   double Heading(double t) const;
-  /// End time of the last segment (s).
+  /// End time of the last segment, or the time the last waypoint is reached (s).
   double end_time() const { return end_time_; }
+  /// The named legs (segments or waypoint legs) in order, then "end" (after end_time()).
+  const std::vector<Leg>& legs() const { return legs_; }
   const TrajectoryParams& params() const { return params_; }
 
  private:
@@ -123,6 +151,8 @@ class Trajectory {
 
   TrajectoryParams params_;
   std::vector<Phase> phases_;
+  std::shared_ptr<const WaypointPath> path_;  // a waypoint mission (then phases_ is empty)
+  std::vector<Leg> legs_;
   double end_time_{0.0};
 };
 
