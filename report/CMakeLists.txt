@@ -7,6 +7,7 @@ add_library(auv_report
     src/bench_table.cpp
     src/check.cpp
     src/compare_tables.cpp
+    src/paired.cpp
     src/figures.cpp
     src/fit_report.cpp
     src/run_report.cpp

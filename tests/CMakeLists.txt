@@ -66,6 +66,7 @@ if(AUVTUNE_BUILD_APP)
       report/bench_table_test.cpp
       report/check_test.cpp
       report/figures_test.cpp
+      report/paired_test.cpp
       report/schema_test.cpp)
   target_link_libraries(report_tests PRIVATE auvtune::report)
   target_compile_definitions(report_tests PRIVATE AUVTUNE_EXE="$<TARGET_FILE:auvtune>")

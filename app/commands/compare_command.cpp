@@ -9,6 +9,7 @@
 #include "auv/config_io.hpp"
 #include "auv/io/files.hpp"
 #include "auv/report/compare_tables.hpp"
+#include "auv/report/paired.hpp"
 #include "auv/report/figures.hpp"
 #include "auv/report/run_report.hpp"
 #include "auv/suite_run.hpp"
@@ -59,13 +60,24 @@ int Compare(const CompareArgs& a) {
   std::vector<std::pair<std::string, std::string>> files;
   std::vector<RunRecord> all;
   report::FigureSet figures;
+  // the tables depend only on the inputs; what differs between runs (revision, wall times,
+  // threads) goes to stamps.json, so that an unchanged result rewrites identical tables
+  io::Json stamps = io::Json::Object();
+  stamps["suite"] = io::Json(suite.name);
+  stamps["tables"] = io::Json::Object();
   for (const TableResult& t : res.tables) {
     const std::string stem = (fs::path(a.out) / t.scenario->table).string();
-    const io::Json table_json = report::TableJson(suite, t, res);
+    io::Json table_json = report::TableJson(suite, t, res);
+    stamps["tables"][t.scenario->table] = report::SplitStamps(&table_json);
     files.emplace_back(stem + ".md", report::TableMarkdown(suite, t));
     files.emplace_back(stem + ".json", table_json.Dump(2) + "\n");
     all.insert(all.end(), t.runs.begin(), t.runs.end());
     if (a.figures) figures.Append(TableFigures(t, table_json));
+  }
+  files.emplace_back((fs::path(a.out) / "stamps.json").string(), stamps.Dump(2) + "\n");
+  if (res.tables.size() > 1) {
+    files.emplace_back((fs::path(a.out) / "paired.md").string(), report::PairedMarkdown(suite.name, res));
+    files.emplace_back((fs::path(a.out) / "paired.json").string(), report::PairedJson(suite.name, res).Dump(2) + "\n");
   }
   std::error_code ec;
   fs::create_directories(a.figures ? fs::path(a.out) / "figures" : fs::path(a.out), ec);

@@ -133,13 +133,32 @@ std::string TableMarkdown(const Suite& suite, const TableResult& table) {
         "(SPEC 8); `–` marks a value that does not exist (no published number, or a run that diverged before "
         "the window).\n\n";
   } else {
+    if (ss.scenario.trajectory.is_mission()) {
+      // a mission's own figures: tracking over its legs, time off the band, the energy it took
+      for (const char* name : {"cross_track_rms",
+                               "cross_track_max",
+                               "along_track_rms",
+                               "depth_error_rms",
+                               "depth_error_max",
+                               "time_outside_band",
+                               "energy"})
+        columns.push_back({FindMetric(name), false});
+    }
     if (ss.scenario.actuators.enabled) {
       for (const char* name : {"sat_thrust", "sat_pitch_fin", "sat_yaw_fin"})
         columns.push_back({FindMetric(name), false});
     }
     md +=
         "Metrics in m, N and N·m (SPEC 8); saturation as the fraction of the run an actuator is at a limit; `–` "
-        "marks a value that does not exist (a run that diverged before the window).\n\n";
+        "marks a value that does not exist (a run that diverged before the window).";
+    if (ss.scenario.trajectory.is_mission()) {
+      md +=
+          " Track errors (cross-track, along-track, depth) are taken in the path frame at the reference point, over "
+          "the scenario's track window and legs; time_outside_band is the fraction of samples with |e| above "
+          "metrics/settle_band = " +
+          FormatNumber(ss.scenario.metrics.settle_band) + " m; energy is the integral of |tau_1 u| in kJ.";
+    }
+    md += "\n\n";
   }
   md += "| controller |";
   for (const Column& c : columns) {
@@ -237,6 +256,26 @@ Json TableJson(const Suite& suite, const TableResult& table, const CompareResult
   j["suite_wall_time_s"] = Json(all.wall_time_s);
   j["jobs"] = Json(all.jobs);
   return j;
+}
+
+Json SplitStamps(Json* table_json) {
+  Json stamps = Json::Object();
+  for (const char* k : {"git_revision", "wall_time_s", "suite_wall_time_s", "jobs"}) {
+    if (const io::JsonView v = table_json->member(k); v.exists()) {
+      stamps[k] = v.Copy();
+      table_json->Erase(k);
+    }
+  }
+  Json run_times = Json::Array();
+  for (std::size_t i = 0; i < table_json->member("runs").size(); ++i) {
+    io::JsonRef run = (*table_json)["runs"][i];
+    if (const io::JsonView v = run.view().member("wall_time_s"); v.exists()) {
+      run_times.Push(v.Copy());
+      run.Erase("wall_time_s");
+    }
+  }
+  stamps["run_wall_time_s"] = run_times;
+  return stamps;
 }
 
 }  // namespace auv::report

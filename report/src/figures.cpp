@@ -555,6 +555,7 @@ FigureSet MetricsFigure(JsonView j, const std::string& stem, const FigureOptions
   s.body = "set multiplot layout 2,3 title " +
            Quote(table + ": metrics of every run" + (has_paper ? " (hollow: the paper's values)" : "")) + "\n";
   s.body += "set style fill solid 0.8 border -1\nset boxwidth 0.4\nset grid ytics\nunset key\n";
+  s.body += "set xtics rotate by -35 left\n";  // labels of tuned gain sets are long
   s.body += "set xrange [-0.6:" + Num(static_cast<double>(runs.size()) - 0.4) + "]\nset offsets 0, 0, graph 0.15, 0\n";
   for (std::size_t k = 0; k < metrics.size(); ++k) {
     const MetricInfo* m = metrics[k];

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "app/cli_util.hpp"
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -125,6 +126,41 @@ TEST(PlotTest, BadInputsExitTwo) {
   r = RunAuvtune("plot " + out + "/nosuch.csv --out " + out + "/figs");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_FALSE(fs::exists(out + "/figs"));
+}
+
+
+// a user's suite without published values (the shipped missions): every figure of every table, the
+// paired comparison over its scenarios, and tables that a second run rewrites byte for byte (the
+// stamps, which differ, are in stamps.json)
+TEST(PlotTest, AUsersSuiteWithoutPaperValuesGetsEveryFigureAndAPairedComparison) {
+  const std::string out = Dir("missions");
+  const std::string suite = std::string(AUV_SOURCE_DIR) + "/configs/suites/missions.json";
+  const Result r = RunAuvtune("compare " + suite + " -q --figures --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const bool drawn = !auv::report::FindGnuplot().empty();
+  for (const char* table : {"survey", "waypoints"}) {
+    for (const char* f :
+         {"trajectory", "position_error", "inputs_speeds_angles", "envelopes_gappc", "envelopes_ppc", "metrics"}) {
+      const std::string stem = out + "/figures/" + table + "_" + f;
+      EXPECT_TRUE(fs::exists(stem + ".gp")) << stem;
+      if (drawn) EXPECT_TRUE(IsPng(stem + ".png")) << stem;
+    }
+  }
+  const auto paired = nlohmann::json::parse(Slurp(out + "/paired.json"));
+  EXPECT_EQ(paired["report"], "paired");
+  ASSERT_EQ(paired["pairs"].size(), 6u);  // 4 labels
+  const auto& first = paired["pairs"][0];
+  EXPECT_EQ(first["a"], "gappc");
+  EXPECT_EQ(first["b"], "ppc");
+  const auto& e = first["metrics"]["cross_track_rms"];
+  EXPECT_EQ(e["scenarios"], 2);
+  EXPECT_EQ(e["a_better"].get<int>() + e["b_better"].get<int>() + e["ties"].get<int>(), 2);
+  const std::string table = Slurp(out + "/survey.json");
+  EXPECT_EQ(table.find("wall_time_s"), std::string::npos);
+  EXPECT_EQ(table.find("git_revision"), std::string::npos);
+  EXPECT_NE(Slurp(out + "/stamps.json").find("git_revision"), std::string::npos);
+  ASSERT_EQ(RunAuvtune("compare " + suite + " -q --jobs 1 --out " + out).code, 0);
+  EXPECT_EQ(Slurp(out + "/survey.json"), table);
 }
 
 }  // namespace

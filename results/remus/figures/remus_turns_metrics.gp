@@ -7,6 +7,7 @@ set style fill solid 0.8 border -1
 set boxwidth 0.4
 set grid ytics
 unset key
+set xtics rotate by -35 left
 set xrange [-0.6:7.6]
 set offsets 0, 0, graph 0.15, 0
 set title 'e_l'

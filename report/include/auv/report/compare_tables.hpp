@@ -15,5 +15,9 @@ namespace auv::report {
 std::string TableMarkdown(const Suite& suite, const TableResult& table);
 /// The stamped JSON of one table: runs, paper values, improvements, claims (with timings).
 io::Json TableJson(const Suite& suite, const TableResult& table, const CompareResult& all);
+/// Moves what differs between two runs of the same inputs out of a compare report: the git
+/// revision, the wall times (the suite's and each run's) and the thread count. Returns them as an
+/// object; what is left depends only on the inputs (compare writes the stamps to stamps.json).
+io::Json SplitStamps(io::Json* table_json);
 
 }  // namespace auv::report
