@@ -165,18 +165,7 @@ Metrics MetricsAccumulator::Result() const {
   m.L2_tau3 = std::sqrt(sum_tau3_ / n);
   m.time_outside_band = static_cast<double>(outside_) / n;
   m.energy = energy_ / 1000.0;
-  if (track_all_.n > 0) {
-    const double nt = static_cast<double>(track_all_.n);
-    m.cross_track_rms = std::sqrt(track_all_.sum_c2 / nt);
-    m.along_track_rms = std::sqrt(track_all_.sum_a2 / nt);
-    m.depth_error_rms = std::sqrt(track_all_.sum_d2 / nt);
-    m.cross_track_max = track_all_.max_c;
-    m.along_track_max = track_all_.max_a;
-    m.depth_error_max = track_all_.max_d;
-  } else {
-    m.cross_track_rms = m.cross_track_max = m.along_track_rms = m.along_track_max = nan;
-    m.depth_error_rms = m.depth_error_max = nan;
-  }
+  track_all_.Fill(&m);
   m.sat_thrust = static_cast<double>(sat_[0]) / n;
   m.sat_pitch_fin = static_cast<double>(sat_[1]) / n;
   m.sat_yaw_fin = static_cast<double>(sat_[2]) / n;
@@ -192,20 +181,11 @@ Metrics MetricsAccumulator::Result() const {
 }
 
 std::vector<LegMetrics> MetricsAccumulator::LegResults() const {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<LegMetrics> out;
   for (std::size_t i = 0; i < legs_.size(); ++i) {
     const Track& tr = leg_tracks_[i];
-    LegMetrics l{legs_[i].name, legs_[i].t0, legs_[i].t1, tr.n, nan, nan, nan, nan, nan, nan};
-    if (tr.n > 0) {
-      const double n = static_cast<double>(tr.n);
-      l.cross_track_rms = std::sqrt(tr.sum_c2 / n);
-      l.along_track_rms = std::sqrt(tr.sum_a2 / n);
-      l.depth_error_rms = std::sqrt(tr.sum_d2 / n);
-      l.cross_track_max = tr.max_c;
-      l.along_track_max = tr.max_a;
-      l.depth_error_max = tr.max_d;
-    }
+    LegMetrics l{legs_[i].name, legs_[i].t0, legs_[i].t1, tr.n};
+    tr.Fill(&l);
     out.push_back(l);
   }
   return out;

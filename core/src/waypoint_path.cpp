@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNodeStep = 0.05;  // m, spacing of the stored positions in a curvature blend
+constexpr int kMaxNodes = 256;      // per blend: longer blends space their nodes wider
 
 // sin(a) / a, accurate near 0
 double Sinc(double a) {
@@ -55,7 +56,7 @@ void WaypointPath::AddPiece(double len, double k0, double k1) {
   }
   if (k0 != k1) {
     // positions every step by Simpson's rule on (cos psi, sin psi), psi being closed form
-    const int n = std::max(1, static_cast<int>(std::ceil(len / kNodeStep - 1e-9)));
+    const int n = std::clamp(static_cast<int>(std::ceil(len / kNodeStep - 1e-9)), 1, kMaxNodes);
     pc.step = len / n;
     pc.nodes.reserve(static_cast<std::size_t>(n) + 1);
     pc.nodes.push_back(pc.p0);
@@ -91,6 +92,7 @@ WaypointPath::WaypointPath(const std::vector<Waypoint>& wps,
   if (n < 2) {
     throw fail(where, std::to_string(n) + " waypoint" + (n == 1 ? "" : "s"), "a mission needs at least two waypoints");
   }
+  if (n > 10000) throw fail(where, std::to_string(n) + " waypoints", "a mission has at most 10000 waypoints");
   if (o.end == MissionEnd::kContinue) {
     throw fail("/end", "\"continue\"", "a waypoint mission must say how it ends: hold | loiter | stop");
   }

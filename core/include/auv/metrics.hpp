@@ -5,6 +5,8 @@
 /// metric names, units and meanings from MetricTable().
 
 #include <Eigen/Core>
+#include <cmath>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -150,6 +152,18 @@ class MetricsAccumulator {
     long n{0};
     double sum_c2{0}, sum_a2{0}, sum_d2{0}, max_c{0}, max_a{0}, max_d{0};
     void Add(double c, double a, double d);
+    /// The six track metrics into `out` (Metrics or LegMetrics); NaN without samples.
+    template <class Out>
+    void Fill(Out* out) const {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      const double count = n > 0 ? static_cast<double>(n) : nan;
+      out->cross_track_rms = std::sqrt(sum_c2 / count);
+      out->along_track_rms = std::sqrt(sum_a2 / count);
+      out->depth_error_rms = std::sqrt(sum_d2 / count);
+      out->cross_track_max = n > 0 ? max_c : nan;
+      out->along_track_max = n > 0 ? max_a : nan;
+      out->depth_error_max = n > 0 ? max_d : nan;
+    }
   };
   void AddNorm(double t, double e, const Eigen::Vector3d& tau);
 

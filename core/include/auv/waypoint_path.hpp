@@ -43,7 +43,7 @@ struct Waypoint {
   std::string leg;                                          // name of the leg; empty: "legK" (K from 1)
 
   void VisitFields(FieldVisitor& v) {
-    v.Field("at", &at, AnyFinite(), "m", "[north, east, depth] of the waypoint (NED)", Presence::kRequired);
+    v.Field("at", &at, Closed(-1e7, 1e7), "m", "[north, east, depth] of the waypoint (NED)", Presence::kRequired);
     v.Field("speed", &speed, OrUnset(Positive()), "m/s", "path speed on the leg ending here (default trajectory/speed)");
     v.Text("leg", &leg, "name of the leg ending here (default legK), for metric windows and reports");
   }
@@ -69,11 +69,11 @@ struct Survey {
   std::vector<Waypoint> Expand() const;
 
   void VisitFields(FieldVisitor& v) {
-    v.Field("corner", &corner, AnyFinite(), "m", "[north, east, depth] where line 1 starts", Presence::kRequired);
+    v.Field("corner", &corner, Closed(-1e7, 1e7), "m", "[north, east, depth] where line 1 starts", Presence::kRequired);
     v.Field("heading_deg", &heading_deg, AnyFinite(), "deg", "heading of line 1");
-    v.Field("line_length", &line_length, Positive(), "m", "length of each line");
-    v.Field("line_spacing", &line_spacing, Positive(), "m", "distance between neighbouring lines");
-    v.Field("lines", &lines, Closed(0, 10000), "-", "number of lines (>= 1)", Presence::kRequired);
+    v.Field("line_length", &line_length, Open(0.0, 1e6), "m", "length of each line");
+    v.Field("line_spacing", &line_spacing, Open(0.0, 1e6), "m", "distance between neighbouring lines");
+    v.Field("lines", &lines, Closed(0, 2000), "-", "number of lines (>= 1)", Presence::kRequired);
     v.Choice("side", &side, kSideNames, "right | left: where line 2 lies, seen along line 1");
     v.Field("speed", &speed, OrUnset(Positive()), "m/s", "path speed on the survey (default trajectory/speed)");
   }
