@@ -373,6 +373,14 @@ double TuneParameter::ToUnit(double value) const {
   return std::clamp(t, 0.0, 1.0);
 }
 
+std::vector<JobScenario> ResolveScenarioSet(const ScenarioSetSpec& spec,
+                                            const io::Location& at,
+                                            const std::string& base_dir) {
+  return ResolveSet(spec, at, base_dir);
+}
+
+std::string ResolveReference(const std::string& base_dir, const std::string& ref) { return Resolve(base_dir, ref); }
+
 const char* AggregateName(Aggregate a) { return kAggregateNames[static_cast<std::size_t>(a)]; }
 
 double TuneMetric(const Metrics& m, const std::string& name, double t_end) {

@@ -19,6 +19,7 @@
 
 #include "auv/controller_registry.hpp"
 #include "auv/gains.hpp"
+#include "auv/io/field_io.hpp"
 #include "auv/scenario.hpp"
 #include "auv/tuner/optimizer.hpp"
 
@@ -235,6 +236,16 @@ struct TuneJob {
 /// Metric value by name for objectives and constraints (a NaN settling time, still outside the
 /// band, counts as the run's end time); `metric` must be in the metrics table.
 double TuneMetric(const Metrics& m, const std::string& metric, double t_end);
+
+/// The scenarios of a set: the listed files, then each generator's draws (common to every caller
+/// that gives the same spec: the draws depend only on the seeds). `at` locates errors; relative
+/// paths resolve against `base_dir`. Throws ConfigError.
+std::vector<JobScenario> ResolveScenarioSet(const ScenarioSetSpec& spec,
+                                            const io::Location& at,
+                                            const std::string& base_dir);
+/// A file referenced from a job: relative to `base_dir` when it exists there, else as given
+/// (embedded names).
+std::string ResolveReference(const std::string& base_dir, const std::string& ref);
 
 /// Reads and resolves a job file; throws ConfigError (file, JSON path, value, rule).
 TuneJob LoadTuneJob(const std::string& path);

@@ -1,0 +1,50 @@
+#pragma once
+/// @file statistics.hpp
+/// The statistics of a campaign: location and tail summaries of one metric over many runs, each
+/// with a seeded percentile-bootstrap confidence interval, and paired comparisons of two entries
+/// on the same scenarios (common random numbers).
+
+#include <cstdint>
+#include <vector>
+
+namespace auv::campaign {
+
+/// A statistic and its bootstrap confidence interval [lo, hi] (NaN without data).
+struct Interval {
+  double value{0}, lo{0}, hi{0};
+};
+
+/// How the intervals are made.
+struct BootstrapOptions {
+  int resamples{1000};      // bootstrap resamples
+  double confidence{0.95};  // two-sided level of each interval
+  double cvar_alpha{0.9};   // CVaR: mean of the worst (1 - alpha) fraction
+  std::uint64_t seed{1};    // of the resampling (xoshiro256**)
+};
+
+/// The quantile p of sorted values (linear interpolation between order statistics, "type 7").
+double Quantile(const std::vector<double>& sorted, double p);
+/// CVaR_alpha of sorted values: the mean of the largest ceil((1 - alpha) n) values (all metrics
+/// are lower-is-better, so the largest are the worst).
+double Cvar(const std::vector<double>& sorted, double alpha);
+
+/// One metric over the runs of one entry.
+struct MetricSummary {
+  long n{0};  // finite values
+  Interval mean, median, p90, p99, worst, cvar;
+};
+/// The summary of `values` (non-finite values are left out).
+MetricSummary Summarize(const std::vector<double>& values, const BootstrapOptions& o);
+
+/// The fraction of true values, with its bootstrap interval.
+Interval Proportion(const std::vector<bool>& hits, const BootstrapOptions& o);
+
+/// Entry a against entry b on the same scenarios: pairs where both values are finite.
+struct PairedSummary {
+  long n{0};
+  Interval win_rate;           // fraction of pairs with a < b (a tie counts one half)
+  Interval median_difference;  // median of a - b (negative: a better)
+};
+PairedSummary SummarizePaired(const std::vector<double>& a, const std::vector<double>& b, const BootstrapOptions& o);
+
+}  // namespace auv::campaign

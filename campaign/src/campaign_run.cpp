@@ -1,0 +1,164 @@
+#include "auv/campaign/campaign_run.hpp"
+
+#include <cstdlib>
+#include <limits>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "auv/config_io.hpp"
+#include "auv/io/hash.hpp"
+#include "auv/parallel.hpp"
+
+namespace auv::campaign {
+namespace {
+
+// the row of run `run` with only its indices set
+Row Indices(const Campaign& c, long run) {
+  const long n_entries = static_cast<long>(c.entries.size());
+  Row r;
+  r.run = run;
+  r.scenario = static_cast<int>(run / n_entries);
+  r.entry = static_cast<int>(run % n_entries);
+  return r;
+}
+
+}  // namespace
+
+Row RunOne(const Campaign& c, long run) {
+  Row r = Indices(c, run);
+  const Entry& e = c.entries[static_cast<std::size_t>(r.entry)];
+  const Scenario& sc = c.scenarios[static_cast<std::size_t>(r.scenario)].scenario;
+  ControllerInstance ci = MakeController(*e.controller, e.gains, sc, e.gains_path);
+  const RolloutResult res = Simulate(sc, ci.controller.get());
+  r.outcome = res.outcome;
+  r.t_end = res.t_end;
+  r.metrics = res.metrics;
+  return r;
+}
+
+void RunCampaign(const Campaign& c, long first, const RunOptions& o, const std::function<void(const Row&)>& sink) {
+  const long total = c.runs();
+  if (first >= total) return;
+  std::mutex mu;
+  std::map<long, Row> pending;  // finished but not yet handed on (an earlier run is still going)
+  long next = first;
+  ParallelFor(static_cast<int>(total - first), o.jobs, [&](int i) {
+    Row row = RunOne(c, first + i);
+    std::lock_guard<std::mutex> lock(mu);
+    pending.emplace(row.run, std::move(row));
+    for (auto it = pending.find(next); it != pending.end(); it = pending.find(next)) {
+      sink(it->second);
+      pending.erase(it);
+      ++next;
+      if (o.progress) o.progress(next, total);
+    }
+  });
+}
+
+std::vector<std::string> ScenarioParameterNames() {
+  return {"current_speed", "current_beta_deg", "nominal_factor", "x0", "y0", "z0"};
+}
+
+std::vector<double> ScenarioParameters(const Scenario& s) {
+  return {s.current.speed,
+          s.current.beta_deg,
+          s.nominal.explicit_vehicle ? std::numeric_limits<double>::quiet_NaN() : s.nominal.factor,
+          s.initial.position.x(),
+          s.initial.position.y(),
+          s.initial.position.z()};
+}
+
+namespace {
+
+std::string Header() {
+  std::string h = "run,scenario,entry,outcome,t_end";
+  for (const std::string& p : ScenarioParameterNames()) h += "," + p;
+  for (const MetricInfo& m : MetricTable()) h += "," + std::string(m.name);
+  return h;
+}
+
+}  // namespace
+
+std::string RowsPreamble(const Campaign& c) {
+  return "# auvtune campaign " + c.name + " " + io::Fnv1aHex(c.text) + "\n" + Header() + "\n";
+}
+
+std::string FormatRow(const Campaign& c, const Row& r) {
+  std::string s = std::to_string(r.run) + "," + std::to_string(r.scenario) + "," +
+                  c.entries[static_cast<std::size_t>(r.entry)].label + "," + OutcomeName(r.outcome) + "," +
+                  FormatNumber(r.t_end);
+  for (double p : ScenarioParameters(c.scenarios[static_cast<std::size_t>(r.scenario)].scenario)) {
+    s += "," + FormatNumber(p);
+  }
+  for (const MetricInfo& m : MetricTable()) s += "," + FormatNumber(m.Of(r.metrics));
+  return s + "\n";
+}
+
+std::vector<Row> ReadRows(const Campaign& c, const std::string& path, std::size_t* valid_bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, "", "", "cannot open the rows file to resume");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseRows(c, ss.str(), path, valid_bytes);
+}
+
+std::vector<Row> ParseRows(const Campaign& c, const std::string& text, const std::string& path, std::size_t* valid_bytes) {
+  const std::string preamble = RowsPreamble(c);
+  if (text.compare(0, preamble.size(), preamble) != 0) {
+    throw ConfigError(path,
+                      "line 1",
+                      text.substr(0, std::min<std::size_t>(text.find('\n'), 80)),
+                      "is not the rows file of this campaign (its name, text hash and columns differ): remove it "
+                      "or run without --resume");
+  }
+  std::vector<Row> rows;
+  std::size_t pos = preamble.size();
+  const std::size_t n_cols = 5 + ScenarioParameterNames().size() + MetricTable().size();
+  while (true) {
+    const std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) break;  // a line cut short: not a row
+    const std::string line = text.substr(pos, end - pos);
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, ',');) cells.push_back(cell);
+    const std::string where = "line " + std::to_string(rows.size() + 3);
+    const long run = static_cast<long>(rows.size());
+    if (cells.size() != n_cols || cells[0] != std::to_string(run) || run >= c.runs()) {
+      throw ConfigError(path, where, line.substr(0, 80), "must be row " + std::to_string(run) + " of this campaign");
+    }
+    Row r = Indices(c, run);
+    r.outcome = Outcome::kCompleted;
+    bool known = false;
+    for (Outcome o : {Outcome::kCompleted,
+                      Outcome::kNonFiniteState,
+                      Outcome::kNonFiniteInput,
+                      Outcome::kPitchLimit,
+                      Outcome::kErrorBound}) {
+      if (cells[3] == OutcomeName(o)) {
+        r.outcome = o;
+        known = true;
+      }
+    }
+    char* stop = nullptr;
+    r.t_end = std::strtod(cells[4].c_str(), &stop);
+    bool numbers = known && stop && *stop == '\0';
+    std::size_t k = 5 + ScenarioParameterNames().size();
+    for (const MetricInfo& m : MetricTable()) {
+      r.metrics.*m.member = std::strtod(cells[k].c_str(), &stop);
+      numbers = numbers && stop && *stop == '\0' && !cells[k].empty();
+      ++k;
+    }
+    if (!numbers || cells[2] != c.entries[static_cast<std::size_t>(r.entry)].label ||
+        cells[1] != std::to_string(r.scenario)) {
+      throw ConfigError(path, where, line.substr(0, 80), "must be row " + std::to_string(run) + " of this campaign");
+    }
+    rows.push_back(r);
+    pos = end + 1;
+  }
+  *valid_bytes = pos;
+  return rows;
+}
+
+}  // namespace auv::campaign
