@@ -3,10 +3,11 @@
 # input into a ConfigError. `ctest` replays the seed corpus and every regression input found so far
 # (fuzz/regressions/TARGET/); scripts/fuzz.sh runs each target for a while (CI: about a minute each).
 set(AUV_FUZZ_TARGETS
-    checkpoint csv_log excite fit_config gains report scenario suite tolerance tune_job vehicle)
+    campaign campaign_rows checkpoint csv_log excite fit_config gains report scenario suite tolerance tune_job
+    vehicle)
 foreach(t IN LISTS AUV_FUZZ_TARGETS)
   add_executable(${t}_fuzz ${t}_fuzz.cpp)
-  target_link_libraries(${t}_fuzz PRIVATE auvtune::report auvtune::tuner auvtune::fitter auvtune::core)
+  target_link_libraries(${t}_fuzz PRIVATE auvtune::report auvtune::campaign auvtune::tuner auvtune::fitter auvtune::core)
   target_link_options(${t}_fuzz PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${t}_fuzz PRIVATE AUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # the regression inputs (and the seeds) replayed as a test: a fixed crash must stay fixed

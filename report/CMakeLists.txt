@@ -5,6 +5,7 @@ file(READ ${PROJECT_SOURCE_DIR}/schema/report.schema.json AUV_REPORT_SCHEMA)
 configure_file(src/schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp @ONLY)
 add_library(auv_report
     src/bench_table.cpp
+    src/campaign_report.cpp
     src/check.cpp
     src/compare_tables.cpp
     src/paired.cpp
@@ -18,7 +19,7 @@ add_library(auv_report
 add_library(auvtune::report ALIAS auv_report)
 target_include_directories(auv_report
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(auv_report PUBLIC auvtune::tuner auvtune::fitter auvtune::core PRIVATE $<BUILD_INTERFACE:auv_warnings>)
+target_link_libraries(auv_report PUBLIC auvtune::campaign auvtune::tuner auvtune::fitter auvtune::core PRIVATE $<BUILD_INTERFACE:auv_warnings>)
 set_target_properties(auv_report PROPERTIES EXPORT_NAME report)
 # the git revision is read at configure time (re-run cmake to refresh it)
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -13,13 +13,15 @@ artifacts=${ARTIFACTS:-fuzz-artifacts}
 mkdir -p "$artifacts"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-targets=(checkpoint csv_log excite fit_config gains report scenario suite tolerance tune_job vehicle)
+targets=(campaign campaign_rows checkpoint csv_log excite fit_config gains report scenario suite tolerance tune_job vehicle)
 for t in "${targets[@]}"; do
   exe="$build/fuzz/${t}_fuzz"
   [ -x "$exe" ] || { echo "fuzz: $exe is missing (configure with CXX=clang++ -DAUVTUNE_FUZZ=ON)" >&2; exit 1; }
   seeds="$work/seeds_$t"
   mkdir -p "$seeds" "$work/corpus_$t"
-  if [ "$t" = csv_log ]; then
+  if [ "$t" = campaign_rows ]; then
+    cp fuzz/regressions/campaign_rows/* "$seeds"/
+  elif [ "$t" = csv_log ]; then
     find tests/data -name '*.csv' -exec cp {} "$seeds"/ \; 2>/dev/null || true
     printf 't,x,y,z,theta,psi,u,v,w,q,r,tau1,tau2,tau3\n0,0,0,0,0,0,1,0,0,0,0,1,2,3\n0.01,0.01,0,0,0,0,1,0,0,0,0,1,2,3\n' > "$seeds/minimal.csv"
   else

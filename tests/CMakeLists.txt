@@ -58,6 +58,9 @@ if(AUVTUNE_BUILD_TUNER)
       tuner/optimizer_test.cpp
       tuner/tune_job_test.cpp)
   target_link_libraries(tuner_tests PRIVATE auvtune::tuner)
+  auv_test_executable(campaign_tests
+      campaign/statistics_test.cpp)
+  target_link_libraries(campaign_tests PRIVATE auvtune::campaign)
 endif()
 
 if(AUVTUNE_BUILD_APP)
@@ -76,9 +79,14 @@ if(AUVTUNE_BUILD_APP)
       app/bad_input_test.cpp
       app/cli_test.cpp
       app/fit_cli_test.cpp
-      app/tune_cli_test.cpp)
+      app/tune_cli_test.cpp
+      app/campaign_cli_test.cpp)
   target_link_libraries(app_tests PRIVATE auvtune::report)
   target_compile_definitions(app_tests PRIVATE AUVTUNE_EXE="$<TARGET_FILE:auvtune>")
+  if(AUVTUNE_WITH_MPI AND MPI_CXX_FOUND)
+    # auvtune is built with MPI: the campaign tests run it under mpirun too
+    target_compile_definitions(app_tests PRIVATE AUVTUNE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
   add_dependencies(app_tests auvtune)
   if(TARGET auv_bench)
     target_compile_definitions(report_tests PRIVATE AUV_BENCH_EXE="$<TARGET_FILE:auv_bench>")

@@ -77,6 +77,7 @@ Command AddCompareCommand(CLI::App& app);
 Command AddPlotCommand(CLI::App& app);
 Command AddFieldsCommand(CLI::App& app);
 Command AddTuneCommand(CLI::App& app);
+Command AddCampaignCommand(CLI::App& app);
 Command AddExciteCommand(CLI::App& app);
 Command AddRescaleCommand(CLI::App& app);
 Command AddFitCommand(CLI::App& app);

@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "auv/campaign/campaign_job.hpp"
 #include "auv/config_io.hpp"
 #include "auv/fitter/fit_io.hpp"
 #include "auv/report/check.hpp"
@@ -15,7 +16,7 @@ namespace auv::app {
 Command AddFieldsCommand(CLI::App& app) {
   Arguments args = AddSubcommand(app, "fields", "Print the reference of every configuration field (Markdown)");
   return {args.app(), [] {
-            std::cout << FieldReferenceMarkdown() << tuner::FieldReferenceMarkdown() << fitter::FieldReferenceMarkdown()
+            std::cout << FieldReferenceMarkdown() << tuner::FieldReferenceMarkdown() << campaign::FieldReferenceMarkdown() << fitter::FieldReferenceMarkdown()
                       << report::ToleranceFieldReference() << tuner::CheckpointFieldReference();
             return 0;
           }};

@@ -86,11 +86,25 @@ Quantities Extract(JsonView j, const std::string& file) {
       CheckMagnitude(file, "/validation/prediction_error_rms/" + ch, v);
       q.emplace_back("validation/prediction_error_rms/" + ch, v);
     }
+  } else if (kind == "campaign") {
+    // per entry: its divergence rate and each statistic of each summarised metric (the point values)
+    const JsonView entries = j.member("entries");
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const JsonView e = entries[i];
+      const std::string label = e.member("label").string();
+      q.emplace_back(label + "/divergence_rate", e.member("divergence_rate").member("value"));
+      for (const auto& [metric, v] : e.member("metrics").members()) {
+        for (const char* stat : {"mean", "median", "p90", "p99", "worst", "cvar"}) {
+          q.emplace_back(label + "/" + metric + "/" + stat, v.member(stat).member("value"));
+        }
+      }
+    }
   } else {
     throw ConfigError(file,
                       "/report",
                       "\"" + kind + "\"",
-                      "check compares run, compare, tune and fit reports; bench timings depend on the machine");
+                      "check compares run, compare, tune, fit and campaign reports; bench timings depend on the "
+                      "machine");
   }
   return q;
 }
@@ -105,6 +119,10 @@ std::string Subject(JsonView j, std::string* path) {
   if (kind == "tune") {
     *path = "/job/name";
     return j.member("job").member("name").string();
+  }
+  if (kind == "campaign") {
+    *path = "/name";
+    return j.member("name").string();
   }
   return "";
 }

@@ -580,6 +580,90 @@ FigureSet MetricsFigure(JsonView j, const std::string& stem, const FigureOptions
 
 }  // namespace
 
+FigureSet DistributionFigures(const std::vector<std::string>& labels,
+                              const std::vector<LabelledSamples>& metrics,
+                              const std::vector<std::pair<std::string, std::vector<double>>>& parameters,
+                              const std::string& stem,
+                              const std::string& title,
+                              const FigureOptions& o) {
+  FigureSet set;
+  const int cols = metrics.size() > 4 ? 3 : 2;
+  const int rows = static_cast<int>((metrics.size() + cols - 1) / cols);
+  // one data block per (metric, label), in that order, for gnuplot's `index`
+  auto block = [&labels](std::size_t k, std::size_t l) { return std::to_string(k * labels.size() + l); };
+  // ECDF: sorted values and i / n
+  std::string dat;
+  for (const LabelledSamples& m : metrics) {
+    for (std::size_t l = 0; l < labels.size(); ++l) {
+      std::vector<double> v;
+      for (double x : m.values[l]) {
+        if (std::isfinite(x)) v.push_back(x);
+      }
+      std::sort(v.begin(), v.end());
+      dat += "# " + m.metric + " " + labels[l] + ": value fraction\n";
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        dat += Num(v[i]) + " " + Num(static_cast<double>(i + 1) / static_cast<double>(v.size())) + "\n";
+      }
+      if (v.empty()) dat += "NaN NaN\n";
+      dat += "\n\n";
+    }
+  }
+  set.files.push_back({stem + "_ecdf.dat", dat});
+  Script s;
+  s.name = stem + "_ecdf";
+  s.multiplot = true;
+  s.height = 350 * rows;
+  s.body = "set multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) + " title " +
+           Quote(title + ": empirical distribution of each metric") + "\n";
+  s.body += "set grid\nset key bottom right\nset ylabel 'fraction of runs'\nset yrange [0:1]\n";
+  for (std::size_t k = 0; k < metrics.size(); ++k) {
+    s.body += "set title " + Quote(metrics[k].metric) + "\nset xlabel " +
+              Quote(metrics[k].metric + " [" + metrics[k].unit + "]") + "\nplot ";
+    for (std::size_t l = 0; l < labels.size(); ++l) {
+      s.body += std::string(l ? ", " : "") + Quote(stem + "_ecdf.dat") + " index " + block(k, l) +
+                " using 1:2 with steps lw 1.5 lc rgb '" + LabelColour(l) + "' title " + Quote(labels[l]);
+    }
+    s.body += "\n";
+  }
+  AddScript(s, o, &set);
+  // each metric against each parameter
+  for (const auto& [name, param] : parameters) {
+    std::string pdat;
+    for (const LabelledSamples& m : metrics) {
+      for (std::size_t l = 0; l < labels.size(); ++l) {
+        pdat += "# " + m.metric + " " + labels[l] + ": " + name + " value\n";
+        bool any = false;
+        for (std::size_t i = 0; i < param.size() && i < m.values[l].size(); ++i) {
+          if (!std::isfinite(m.values[l][i])) continue;
+          pdat += Num(param[i]) + " " + Num(m.values[l][i]) + "\n";
+          any = true;
+        }
+        if (!any) pdat += "NaN NaN\n";
+        pdat += "\n\n";
+      }
+    }
+    set.files.push_back({stem + "_vs_" + name + ".dat", pdat});
+    Script p;
+    p.name = stem + "_vs_" + name;
+    p.multiplot = true;
+    p.height = 350 * rows;
+    p.body = "set multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) + " title " +
+             Quote(title + ": each metric against " + name) + "\n";
+    p.body += "set grid\nset key top right\nset xlabel " + Quote(name) + "\n";
+    for (std::size_t k = 0; k < metrics.size(); ++k) {
+      p.body += "set title " + Quote(metrics[k].metric) + "\nset ylabel " +
+                Quote(metrics[k].metric + " [" + metrics[k].unit + "]") + "\nplot ";
+      for (std::size_t l = 0; l < labels.size(); ++l) {
+        p.body += std::string(l ? ", " : "") + Quote(stem + "_vs_" + name + ".dat") + " index " + block(k, l) +
+                  " using 1:2 with points pt 7 ps 0.4 lc rgb '" + LabelColour(l) + "' title " + Quote(labels[l]);
+      }
+      p.body += "\n";
+    }
+    AddScript(p, o, &set);
+  }
+  return set;
+}
+
 FigureSet ReportFigures(JsonView j, const std::string& display_name, const std::string& stem, const FigureOptions& o) {
   ValidateReport(j, display_name);
   const std::string kind = j.member("report").string();

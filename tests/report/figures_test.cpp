@@ -143,7 +143,9 @@ TEST(PlotTest, AUsersSuiteWithoutPaperValuesGetsEveryFigureAndAPairedComparison)
          {"trajectory", "position_error", "inputs_speeds_angles", "envelopes_gappc", "envelopes_ppc", "metrics"}) {
       const std::string stem = out + "/figures/" + table + "_" + f;
       EXPECT_TRUE(fs::exists(stem + ".gp")) << stem;
-      if (drawn) EXPECT_TRUE(IsPng(stem + ".png")) << stem;
+      if (drawn) {
+        EXPECT_TRUE(IsPng(stem + ".png")) << stem;
+      }
     }
   }
   const auto paired = nlohmann::json::parse(Slurp(out + "/paired.json"));

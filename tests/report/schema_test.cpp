@@ -126,7 +126,11 @@ TEST(ReportSchemaTest, CommittedResultsConform) {
                         "results/bench/bench.json",
                         "results/identification/fit_clean.json",
                         "results/identification/fit_realistic.json",
-                        "results/identification/dcarc_fitted_tuned.report.json"}) {
+                        "results/identification/dcarc_fitted_tuned.report.json",
+                        "results/paired.json",
+                        "results/missions/paired.json",
+                        "results/missions/survey.json",
+                        "results/campaigns/paper.json"}) {
     EXPECT_TRUE(Conforms(std::string(AUV_SOURCE_DIR) + "/" + f));
   }
   int tune_reports = 0;

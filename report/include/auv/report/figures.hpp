@@ -96,6 +96,21 @@ FigureSet LogFigure(const Log& log,
 /// prediction error when present); "compare" -> STEM_metrics (every paper metric per run label,
 /// beside the paper's values when the suite has them). Throws ConfigError for a report that does
 /// not conform to the report schema, or of a kind without figures (run: plot its CSV log).
+/// One metric over many runs: values[label][scenario] (NaN: no value, e.g. a diverged run).
+struct LabelledSamples {
+  std::string metric, unit;
+  std::vector<std::vector<double>> values;
+};
+/// Figures of many runs per label on a common scenario set: STEM_ecdf (a panel per metric, each
+/// label's empirical distribution function) and, for each parameter (a value per scenario),
+/// STEM_vs_NAME (each metric against the parameter, one colour per label).
+FigureSet DistributionFigures(const std::vector<std::string>& labels,
+                              const std::vector<LabelledSamples>& metrics,
+                              const std::vector<std::pair<std::string, std::vector<double>>>& parameters,
+                              const std::string& stem,
+                              const std::string& title,
+                              const FigureOptions& options);
+
 FigureSet ReportFigures(io::JsonView report,
                         const std::string& display_name,
                         const std::string& stem,
