@@ -10,10 +10,13 @@
 #include "auv/fields.hpp"
 #include "auv/io/files.hpp"
 #include "auv/version.hpp"
+#include "cluster.hpp"
 #include "commands/command.hpp"
 
 int main(int argc, char** argv) {
   using namespace auv::app;
+  const ClusterSession cluster_session(&argc, &argv);  // MPI, when mpirun launched this process
+  const bool root = ThisCluster().root();
   CLI::App app{
       "auvtune: tune, compare and benchmark trajectory-tracking controllers for underactuated "
       "torpedo AUVs (Zhang et al., JMSE 2024, 12, 1643)."};
@@ -31,6 +34,7 @@ int main(int argc, char** argv) {
       AddCheckCommand(app),
       AddBenchCommand(app),
       AddRescaleCommand(app),
+      AddCampaignCommand(app),
   };
 
   // an unknown subcommand says so (CLI11 would call it an unexpected argument)
@@ -63,15 +67,23 @@ int main(int argc, char** argv) {
 
   // an interrupted command removes its temporary files (outputs not yet renamed into place)
   auv::io::RemoveTemporariesOnSignal();
+  // every rank of an MPI job reads the same inputs: only rank 0 reports what is wrong with them
   try {
     for (const Command& c : commands) {
-      if (Selected(c.app)) return c.run();
+      if (!Selected(c.app)) continue;
+      if (ThisCluster().size > 1 && c.app->get_name() != "campaign") {
+        // only campaigns spread over ranks for now: the others run on rank 0 alone
+        if (!root) return 0;
+        std::cerr << "auvtune: warning: " << c.app->get_name() << " runs on rank 0 alone (of "
+                  << ThisCluster().size << "); only campaign spreads over the ranks\n";
+      }
+      return c.run();
     }
   } catch (const auv::ConfigError& e) {
-    std::cerr << "auvtune: error: " << e.what() << "\n";
+    if (root) std::cerr << "auvtune: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "auvtune: error: " << e.what() << "\n";
+    if (root) std::cerr << "auvtune: error: " << e.what() << "\n";
     return kExitFailure;
   }
   return 0;

@@ -9,5 +9,6 @@ apt-get install -y -qq --no-install-recommends \
   libeigen3-dev nlohmann-json3-dev libcli11-dev \
   libgtest-dev libbenchmark-dev \
   libnlopt-cxx-dev libceres-dev gnuplot-nox \
+  libopenmpi-dev openmpi-bin \
   clang libclang-rt-14-dev libfuzzer-14-dev >/dev/null
 echo "install-deps: done"

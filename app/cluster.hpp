@@ -1,0 +1,49 @@
+#pragma once
+// The ranks of an MPI job. auvtune is one binary: built with MPI when CMake finds it (Debian's
+// OpenMPI), it starts MPI only when mpirun (or srun) launched it; otherwise it is one rank, and
+// every command works as without MPI. `campaign` spreads its runs over every rank and their
+// threads; the other commands run on rank 0 alone.
+
+#include <functional>
+#include <string>
+
+#include "auv/campaign/campaign_run.hpp"
+
+namespace auv::app {
+
+struct Cluster {
+  int rank{0};
+  int size{1};
+  bool root() const { return rank == 0; }
+};
+
+/// This process's place in the job (rank 0 of 1 without mpirun).
+const Cluster& ThisCluster();
+
+/// Starts MPI when the process was launched as a rank of an MPI job (and auvtune was built with
+/// MPI); ends it when destroyed. One per process, in main().
+class ClusterSession {
+ public:
+  ClusterSession(int* argc, char*** argv);
+  ~ClusterSession();
+  ClusterSession(const ClusterSession&) = delete;
+  ClusterSession& operator=(const ClusterSession&) = delete;
+};
+
+/// Whether auvtune was built with MPI.
+bool BuiltWithMpi();
+
+/// Rank 0's `value` on every rank (every rank must call it; the value itself without MPI).
+long ShareFromRoot(long value);
+
+/// Runs the campaign's runs [first, runs()) on every rank, each with `o.jobs` threads; ranks ask
+/// rank 0 for runs as they finish them, so a long or diverging run stalls no one. Rank 0 receives
+/// every row, in run order, through `sink` (and `o.progress`); the other ranks never call them.
+/// Every rank must call it with the same `first`. A run that fails on any rank ends the whole job:
+/// rank 0 prints the message and every rank exits with status 1.
+void RunCampaignOnCluster(const campaign::Campaign& c,
+                          long first,
+                          const campaign::RunOptions& o,
+                          const std::function<void(const campaign::Row&)>& sink);
+
+}  // namespace auv::app

@@ -1,0 +1,237 @@
+// auvtune built with MPI: the ranks of an mpirun job, and the campaign's runs handed out by rank 0.
+//
+// Rank 0 keeps the work counter and the rows: its main thread answers requests and receives rows
+// (the only thread that calls MPI: MPI_THREAD_FUNNELED), while its `jobs` threads take runs one at
+// a time like any worker. Every other rank asks for a chunk of runs (its thread count), runs them
+// on its threads, sends the rows back and asks again, until rank 0 answers with an empty chunk.
+// Rows carry their run index and are handed on in run order, so the rows, and everything computed
+// from them, are the same for any number of ranks and threads.
+
+#include <mpi.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "auv/parallel.hpp"
+#include "cluster.hpp"
+
+namespace auv::app {
+namespace {
+
+Cluster g_cluster;
+bool g_started = false;
+
+constexpr int kTagRequest = 1;  // worker -> root: give me runs
+constexpr int kTagAssign = 2;   // root -> worker: [begin, end); empty: stop
+constexpr int kTagRows = 3;     // worker -> root: packed rows
+constexpr int kTagError = 4;    // worker -> root: a run failed (the message)
+
+// launched as a rank of an MPI job (OpenMPI's mpirun, a PMI or PMIx launcher such as srun)
+bool LaunchedByMpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"}) {
+    if (std::getenv(v)) return true;
+  }
+  return false;
+}
+
+std::size_t RowSize() { return 3 + MetricTable().size(); }
+
+void Pack(const campaign::Row& r, double* out) {
+  out[0] = static_cast<double>(r.run);
+  out[1] = static_cast<double>(static_cast<int>(r.outcome));
+  out[2] = r.t_end;
+  std::size_t k = 3;
+  for (const MetricInfo& m : MetricTable()) out[k++] = m.Of(r.metrics);
+}
+
+campaign::Row Unpack(const campaign::Campaign& c, const double* in) {
+  const long run = static_cast<long>(in[0]);
+  campaign::Row r;
+  r.run = run;
+  r.scenario = static_cast<int>(run / static_cast<long>(c.entries.size()));
+  r.entry = static_cast<int>(run % static_cast<long>(c.entries.size()));
+  r.outcome = static_cast<Outcome>(static_cast<int>(in[1]));
+  r.t_end = in[2];
+  std::size_t k = 3;
+  for (const MetricInfo& m : MetricTable()) r.metrics.*m.member = in[k++];
+  return r;
+}
+
+[[noreturn]] void Abort(const std::string& message) {
+  std::cerr << "auvtune: error: " << message << "\n" << std::flush;
+  MPI_Abort(MPI_COMM_WORLD, 1);
+  std::exit(1);
+}
+
+void Worker(const campaign::Campaign& c, int threads) {
+  const std::size_t rs = RowSize();
+  while (true) {
+    long request = 0;
+    MPI_Send(&request, 1, MPI_LONG, 0, kTagRequest, MPI_COMM_WORLD);
+    long range[2];
+    MPI_Recv(range, 2, MPI_LONG, 0, kTagAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (range[0] >= range[1]) return;
+    const int n = static_cast<int>(range[1] - range[0]);
+    std::vector<double> buf(static_cast<std::size_t>(n) * rs);
+    try {
+      ParallelFor(n, threads, [&](int i) { Pack(campaign::RunOne(c, range[0] + i), &buf[static_cast<std::size_t>(i) * rs]); });
+    } catch (const std::exception& e) {
+      const std::string text = "rank " + std::to_string(g_cluster.rank) + ": " + e.what();
+      MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kTagError, MPI_COMM_WORLD);
+      // rank 0 ends the job
+      MPI_Recv(range, 2, MPI_LONG, 0, kTagAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      std::exit(1);
+    }
+    MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, 0, kTagRows, MPI_COMM_WORLD);
+  }
+}
+
+void Root(const campaign::Campaign& c,
+          long first,
+          int threads,
+          const campaign::RunOptions& o,
+          const std::function<void(const campaign::Row&)>& sink) {
+  const long total = c.runs();
+  const std::size_t rs = RowSize();
+  std::mutex mu;
+  long next_run = first;  // the first run not yet handed out
+  long next_out = first;  // the first run not yet delivered
+  std::map<long, campaign::Row> pending;
+  std::string failure;
+  auto deliver = [&](campaign::Row row) {  // under mu
+    pending.emplace(row.run, std::move(row));
+    for (auto it = pending.find(next_out); it != pending.end(); it = pending.find(next_out)) {
+      sink(it->second);
+      pending.erase(it);
+      ++next_out;
+      if (o.progress) o.progress(next_out, total);
+    }
+  };
+  // rank 0's own threads take one run at a time
+  std::vector<std::thread> local;
+  for (int t = 0; t < threads; ++t) {
+    local.emplace_back([&] {
+      while (true) {
+        long run;
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          if (next_run >= total || !failure.empty()) return;
+          run = next_run++;
+        }
+        try {
+          campaign::Row row = campaign::RunOne(c, run);
+          std::lock_guard<std::mutex> lock(mu);
+          deliver(std::move(row));
+        } catch (const std::exception& e) {
+          std::lock_guard<std::mutex> lock(mu);
+          if (failure.empty()) failure = std::string("rank 0: ") + e.what();
+          return;
+        }
+      }
+    });
+  }
+  int active = g_cluster.size - 1;  // workers not yet told to stop
+  const long chunk = std::max(1, ResolveThreads(o.jobs));
+  while (active > 0 || next_out < total) {
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      if (!failure.empty()) break;
+    }
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (!flag) {
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+      continue;
+    }
+    if (st.MPI_TAG == kTagRequest) {
+      long request;
+      MPI_Recv(&request, 1, MPI_LONG, st.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      long range[2];
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        range[0] = next_run;
+        range[1] = std::min(total, next_run + chunk);
+        next_run = range[1];
+      }
+      if (range[0] >= range[1]) --active;
+      MPI_Send(range, 2, MPI_LONG, st.MPI_SOURCE, kTagAssign, MPI_COMM_WORLD);
+    } else if (st.MPI_TAG == kTagRows) {
+      int count = 0;
+      MPI_Get_count(&st, MPI_DOUBLE, &count);
+      std::vector<double> buf(static_cast<std::size_t>(count));
+      MPI_Recv(buf.data(), count, MPI_DOUBLE, st.MPI_SOURCE, kTagRows, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      std::lock_guard<std::mutex> lock(mu);
+      for (std::size_t k = 0; k + rs <= buf.size(); k += rs) deliver(Unpack(c, &buf[k]));
+    } else if (st.MPI_TAG == kTagError) {
+      int count = 0;
+      MPI_Get_count(&st, MPI_CHAR, &count);
+      std::string text(static_cast<std::size_t>(count), '\0');
+      MPI_Recv(text.data(), count, MPI_CHAR, st.MPI_SOURCE, kTagError, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      std::lock_guard<std::mutex> lock(mu);
+      failure = text;
+      break;
+    }
+  }
+  std::string why;
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    why = failure;
+  }
+  if (!why.empty()) Abort(why + " (the campaign stops; its rows so far resume with --resume)");
+  for (std::thread& t : local) t.join();
+}
+
+}  // namespace
+
+const Cluster& ThisCluster() { return g_cluster; }
+
+ClusterSession::ClusterSession(int* argc, char*** argv) {
+  if (!LaunchedByMpi()) return;
+  int provided = 0;
+  MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
+  g_started = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &g_cluster.rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &g_cluster.size);
+}
+
+ClusterSession::~ClusterSession() {
+  if (g_started) MPI_Finalize();
+}
+
+bool BuiltWithMpi() { return true; }
+
+long ShareFromRoot(long value) {
+  if (g_cluster.size > 1) MPI_Bcast(&value, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  return value;
+}
+
+void RunCampaignOnCluster(const campaign::Campaign& c,
+                          long first,
+                          const campaign::RunOptions& o,
+                          const std::function<void(const campaign::Row&)>& sink) {
+  if (g_cluster.size == 1) {
+    campaign::RunCampaign(c, first, o, sink);
+    return;
+  }
+  const int threads = ResolveThreads(o.jobs);
+  if (g_cluster.root()) {
+    const long work = c.runs() - first;
+    if (work < g_cluster.size) {
+      std::cerr << "auvtune: warning: " << g_cluster.size << " ranks for " << work
+                << " runs: some ranks stay idle\n";
+    }
+    Root(c, first, threads, o, sink);
+  } else {
+    Worker(c, threads);
+  }
+}
+
+}  // namespace auv::app

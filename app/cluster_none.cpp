@@ -1,0 +1,26 @@
+// auvtune built without MPI: one rank.
+
+#include "cluster.hpp"
+
+namespace auv::app {
+
+const Cluster& ThisCluster() {
+  static const Cluster one;
+  return one;
+}
+
+ClusterSession::ClusterSession(int*, char***) {}
+ClusterSession::~ClusterSession() = default;
+
+bool BuiltWithMpi() { return false; }
+
+long ShareFromRoot(long value) { return value; }
+
+void RunCampaignOnCluster(const campaign::Campaign& c,
+                          long first,
+                          const campaign::RunOptions& o,
+                          const std::function<void(const campaign::Row&)>& sink) {
+  campaign::RunCampaign(c, first, o, sink);
+}
+
+}  // namespace auv::app
