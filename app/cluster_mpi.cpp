@@ -148,7 +148,8 @@ void Root(const campaign::Campaign& c,
     MPI_Status st;
     MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
     if (!flag) {
-      std::this_thread::sleep_for(std::chrono::microseconds(50));
+      // an idle wait: answering a request up to 0.5 ms late costs far less than a spinning core
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
       continue;
     }
     if (st.MPI_TAG == kTagRequest) {
