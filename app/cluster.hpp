@@ -1,13 +1,14 @@
 #pragma once
 // The ranks of an MPI job. auvtune is one binary: built with MPI when CMake finds it (Debian's
 // OpenMPI), it starts MPI only when mpirun (or srun) launched it; otherwise it is one rank, and
-// every command works as without MPI. `campaign` spreads its runs over every rank and their
-// threads; the other commands run on rank 0 alone.
+// every command works as without MPI. `campaign` spreads its runs, and `tune` the scenarios of each
+// evaluation, over every rank and their threads; the other commands run on rank 0 alone.
 
 #include <functional>
 #include <string>
 
 #include "auv/campaign/campaign_run.hpp"
+#include "auv/tuner/tune.hpp"
 
 namespace auv::app {
 
@@ -45,5 +46,12 @@ void RunCampaignOnCluster(const campaign::Campaign& c,
                           long first,
                           const campaign::RunOptions& o,
                           const std::function<void(const campaign::Row&)>& sink);
+
+/// For `tune` on several ranks: every rank runs the same (deterministic) search, and the scenarios
+/// of each evaluation are shared out, scenario i to rank i mod size, then gathered on every rank,
+/// so that all ranks see the same runs and take the same path. Empty (one process) on one rank.
+tuner::ScenarioRunner ClusterScenarioRunner();
+/// The ranks' agreement to stop (any rank's signal or wall-time budget stops all); empty on one rank.
+std::function<bool(bool)> ClusterAgreement();
 
 }  // namespace auv::app

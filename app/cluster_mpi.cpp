@@ -10,6 +10,7 @@
 #include <mpi.h>
 
 #include <atomic>
+#include <cstdint>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -190,7 +191,92 @@ void Root(const campaign::Campaign& c,
   for (std::thread& t : local) t.join();
 }
 
+// a ScenarioRun as bytes: its numbers, then its two strings (length-prefixed)
+void Append(std::string* out, const void* p, std::size_t n) { out->append(static_cast<const char*>(p), n); }
+void AppendText(std::string* out, const std::string& s) {
+  const std::uint64_t n = s.size();
+  Append(out, &n, sizeof n);
+  out->append(s);
+}
+void PackRun(int index, const tuner::ScenarioRun& r, std::string* out) {
+  const std::int32_t i = index, outcome = static_cast<std::int32_t>(r.outcome), invalid = r.invalid_gains;
+  Append(out, &i, sizeof i);
+  Append(out, &outcome, sizeof outcome);
+  Append(out, &invalid, sizeof invalid);
+  Append(out, &r.t_end, sizeof r.t_end);
+  Append(out, &r.duration, sizeof r.duration);
+  for (const MetricInfo& m : MetricTable()) {
+    const double v = m.Of(r.metrics);
+    Append(out, &v, sizeof v);
+  }
+  Append(out, &r.metrics.samples, sizeof r.metrics.samples);
+  AppendText(out, r.scenario);
+  AppendText(out, r.message);
+}
+template <class T>
+T Take(const char** p) {
+  T v;
+  std::memcpy(&v, *p, sizeof v);
+  *p += sizeof v;
+  return v;
+}
+std::string TakeText(const char** p) {
+  const auto n = Take<std::uint64_t>(p);
+  std::string s(*p, n);
+  *p += n;
+  return s;
+}
+
 }  // namespace
+
+tuner::ScenarioRunner ClusterScenarioRunner() {
+  if (g_cluster.size == 1) return {};
+  return [](int count,
+            int threads,
+            const std::function<void(int, tuner::ScenarioRun*)>& run,
+            std::vector<tuner::ScenarioRun>* runs) {
+    // this rank's share: i = rank, rank + size, ...
+    std::vector<int> mine;
+    for (int i = g_cluster.rank; i < count; i += g_cluster.size) mine.push_back(i);
+    ParallelFor(static_cast<int>(mine.size()), threads, [&](int k) { run(mine[k], &(*runs)[mine[k]]); });
+    std::string bytes;
+    for (int i : mine) PackRun(i, (*runs)[i], &bytes);
+    // every rank's bytes to every rank
+    const int n = static_cast<int>(bytes.size());
+    std::vector<int> sizes(static_cast<std::size_t>(g_cluster.size)), offsets(sizes.size());
+    MPI_Allgather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    int total = 0;
+    for (std::size_t r = 0; r < sizes.size(); ++r) {
+      offsets[r] = total;
+      total += sizes[r];
+    }
+    std::string all(static_cast<std::size_t>(total), '\0');
+    MPI_Allgatherv(bytes.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, MPI_COMM_WORLD);
+    const char* p = all.data();
+    const char* end = p + all.size();
+    while (p < end) {
+      const int i = Take<std::int32_t>(&p);
+      tuner::ScenarioRun& r = (*runs)[static_cast<std::size_t>(i)];
+      r.outcome = static_cast<Outcome>(Take<std::int32_t>(&p));
+      r.invalid_gains = Take<std::int32_t>(&p) != 0;
+      r.t_end = Take<double>(&p);
+      r.duration = Take<double>(&p);
+      for (const MetricInfo& m : MetricTable()) r.metrics.*m.member = Take<double>(&p);
+      r.metrics.samples = Take<long>(&p);
+      r.scenario = TakeText(&p);
+      r.message = TakeText(&p);
+    }
+  };
+}
+
+std::function<bool(bool)> ClusterAgreement() {
+  if (g_cluster.size == 1) return {};
+  return [](bool stop) {
+    int local = stop ? 1 : 0, any = 0;
+    MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
+    return any != 0;
+  };
+}
 
 const Cluster& ThisCluster() { return g_cluster; }
 

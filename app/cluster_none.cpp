@@ -16,6 +16,9 @@ bool BuiltWithMpi() { return false; }
 
 long ShareFromRoot(long value) { return value; }
 
+tuner::ScenarioRunner ClusterScenarioRunner() { return {}; }
+std::function<bool(bool)> ClusterAgreement() { return {}; }
+
 void RunCampaignOnCluster(const campaign::Campaign& c,
                           long first,
                           const campaign::RunOptions& o,

@@ -71,11 +71,12 @@ int main(int argc, char** argv) {
   try {
     for (const Command& c : commands) {
       if (!Selected(c.app)) continue;
-      if (ThisCluster().size > 1 && c.app->get_name() != "campaign") {
-        // only campaigns spread over ranks for now: the others run on rank 0 alone
+      const bool spreads = c.app->get_name() == "campaign" || c.app->get_name() == "tune";
+      if (ThisCluster().size > 1 && !spreads) {
+        // the other commands run on rank 0 alone
         if (!root) return 0;
         std::cerr << "auvtune: warning: " << c.app->get_name() << " runs on rank 0 alone (of "
-                  << ThisCluster().size << "); only campaign spreads over the ranks\n";
+                  << ThisCluster().size << "); only campaign and tune spread over the ranks\n";
       }
       return c.run();
     }

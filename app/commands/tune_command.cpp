@@ -15,6 +15,7 @@
 #include "auv/report/tune_report.hpp"
 #include "auv/tuner/tune.hpp"
 #include "auv/tuner/tune_job.hpp"
+#include "cluster.hpp"
 #include "commands/command.hpp"
 
 namespace auv::app {
@@ -95,13 +96,18 @@ int Tune(const TuneArgs& a) {
                  a.resume.c_str(),
                  replay.size());
   }
-  fs::create_directory(a.out);  // everything read and checked: the outputs may go
+  // on several MPI ranks every rank runs the same search; rank 0 alone writes and reports
+  const Cluster& cluster = ThisCluster();
+  opt.runner = ClusterScenarioRunner();
+  opt.agree = ClusterAgreement();
+  if (!cluster.root()) opt.checkpoints = CheckpointPolicy{};
+  if (cluster.root()) fs::create_directory(a.out);  // everything read and checked: the outputs may go
 
   g_stop = false;
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
 
-  const bool show = ShowProgress(a.progress, a.quiet);
+  const bool show = cluster.root() && ShowProgress(a.progress, a.quiet);
   const auto t0 = std::chrono::steady_clock::now();
   int fresh = 0;  // evaluations simulated in this process
   std::string best_line = "-";
@@ -129,11 +135,13 @@ int Tune(const TuneArgs& a) {
                      Duration(eta).c_str());
         std::fflush(stderr);
       };
-  const TuneResult res = RunTune(job, opt);
+  TuneResult res = RunTune(job, opt);
+  res.ranks = cluster.size;
   if (show) std::fprintf(stderr, "\n");
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   io::RemoveTemporariesOnSignal();
+  if (!cluster.root()) return res.interrupted ? kExitInterrupted : 0;
 
   if (res.interrupted) {
     std::cout << "tune " << job.name << ": interrupted after " << res.search.evaluations << " evaluations; wrote "

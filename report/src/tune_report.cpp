@@ -50,6 +50,7 @@ Json SearchJson(const TuneJob& job, const TuneResult& r) {
   s["evaluations"] = Json(r.search.evaluations);
   s["replayed_evaluations"] = Json(r.search.replayed);
   s["threads"] = Json(r.threads);
+  s["ranks"] = Json(r.ranks);
   s["best_evaluation"] = Json(r.search.best_index);
   s["feasible"] = Json(r.search.feasible);
   return s;

@@ -216,3 +216,50 @@ TEST(CompareCliTest, SuiteCanListOneControllerTwiceUnderDifferentLabels) {
 }
 
 }  // namespace
+
+#ifdef AUVTUNE_MPIEXEC
+namespace {
+
+const std::string kMpirun = std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
+                            AUVTUNE_MPIEXEC + " --oversubscribe -np ";
+
+// every rank runs the same search and the scenarios of each evaluation are shared out: the gains
+// and the report (but its rank count and wall times) are those of one process on one thread
+TEST(TuneMpiTest, OneTwoAndThreeRanksGiveTheGainsAndReportOfOneProcess) {
+  const std::string single = FreshDir("mpi_t1");
+  ASSERT_EQ(RunAuvtune("tune " + kJob + " -q --jobs 1 --out " + single).code, 0);
+  const json a = json::parse(Slurp(single + "/short_job.report.json"));
+  for (int np : {1, 2, 3}) {
+    const std::string d = FreshDir("mpi_t" + std::to_string(np) + "r");
+    const Result r =
+        RunShell(kMpirun + std::to_string(np) + " " + AUVTUNE_EXE + " tune " + kJob + " -q --jobs 1 --out " + d);
+    ASSERT_EQ(r.code, 0) << np << ": " << r.out;
+    EXPECT_EQ(Slurp(d + "/short_job.gains.json"), Slurp(single + "/short_job.gains.json")) << np;
+    const json b = json::parse(Slurp(d + "/short_job.report.json"));
+    EXPECT_EQ(Deterministic(b), Deterministic(a)) << np;
+    EXPECT_EQ(b["search"]["ranks"], np);
+    EXPECT_EQ(Slurp(d + "/short_job.md"), Slurp(single + "/short_job.md")) << np;
+  }
+}
+
+// a checkpoint written by one process resumes on two ranks, and one written on three ranks in one
+// process, to the uninterrupted result
+TEST(TuneMpiTest, ResumeWorksWithAnyRankCount) {
+  const std::string full = FreshDir("mpi_full");
+  ASSERT_EQ(RunAuvtune("tune " + kJob + " -q --jobs 1 --out " + full).code, 0);
+  const std::string a = FreshDir("mpi_a"), b = FreshDir("mpi_b");
+  ASSERT_EQ(RunAuvtune("tune " + kJob + " -q --jobs 1 --stop-after 9 --out " + a).code, 130);
+  Result r = RunShell(kMpirun + "2 " + AUVTUNE_EXE + " tune " + kJob + " -q --jobs 1 --out " + a + " --resume " + a +
+                      "/short_job.checkpoint.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(Slurp(a + "/short_job.gains.json"), Slurp(full + "/short_job.gains.json"));
+  r = RunShell(kMpirun + "3 " + AUVTUNE_EXE + " tune " + kJob + " -q --jobs 1 --stop-after 7 --out " + b);
+  ASSERT_NE(r.code, 0) << r.out;  // interrupted (130 on every rank)
+  ASSERT_TRUE(fs::exists(b + "/short_job.checkpoint.json")) << r.out;
+  r = RunAuvtune("tune " + kJob + " -q --jobs 1 --out " + b + " --resume " + b + "/short_job.checkpoint.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(Slurp(b + "/short_job.gains.json"), Slurp(full + "/short_job.gains.json"));
+}
+
+}  // namespace
+#endif

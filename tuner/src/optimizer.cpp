@@ -204,16 +204,18 @@ class Search {
     if (stopped_) return false;
     if (result_.evaluations >= options_.max_evaluations) return false;  // phase budgets end phases
     const bool replaying = hooks_.replay && replaying_ && result_.evaluations < static_cast<int>(hooks_.replay->size());
-    if (!replaying && hooks_.stop_requested && hooks_.stop_requested()) {
-      stopped_ = true;
-      stop_reason_ = "stopped on request (signal)";
-      return false;
-    }
+    if (replaying) return true;
+    const bool signal = hooks_.stop_requested && hooks_.stop_requested();
     const double elapsed =
         hooks_.elapsed_before_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    if (!replaying && elapsed >= options_.max_wall_time_s) {
+    const bool wall = !signal && elapsed >= options_.max_wall_time_s;
+    bool stop = signal || wall;
+    if (hooks_.agree) stop = hooks_.agree(stop);
+    if (stop) {
       stopped_ = true;
-      stop_reason_ = "wall-time budget reached";
+      stop_reason_ = signal ? "stopped on request (signal)"
+                     : wall ? "wall-time budget reached"
+                            : "stopped on request (signal, on another rank)";
       return false;
     }
     return true;

@@ -47,11 +47,12 @@ double Elapsed(std::chrono::steady_clock::time_point t0) {
 std::vector<ScenarioRun> RunGains(const TuneJob& job,
                                   const Gains& gains,
                                   const std::vector<JobScenario>& set,
-                                  int threads) {
+                                  int threads,
+                                  const ScenarioRunner* runner) {
   std::vector<ScenarioRun> runs(set.size());
-  ParallelFor(static_cast<int>(set.size()), threads, [&](int i) {
+  const auto run = [&](int i, ScenarioRun* out) {
     const Scenario& sc = set[i].scenario;
-    ScenarioRun& r = runs[i];
+    ScenarioRun& r = *out;
     r.scenario = sc.name;
     r.duration = sc.sim.duration;
     std::unique_ptr<Controller> controller;
@@ -69,7 +70,12 @@ std::vector<ScenarioRun> RunGains(const TuneJob& job,
     r.message = res.message;
     r.t_end = res.t_end;
     r.metrics = res.metrics;
-  });
+  };
+  if (runner && *runner) {
+    (*runner)(static_cast<int>(set.size()), threads, run, &runs);
+  } else {
+    ParallelFor(static_cast<int>(set.size()), threads, [&](int i) { run(i, &runs[i]); });
+  }
   return runs;
 }
 
@@ -96,8 +102,15 @@ std::vector<double> Normalizers(const TuneJob& job, const std::vector<ScenarioRu
   return n;
 }
 
-TuneObjective::TuneObjective(const TuneJob& job, int threads, std::vector<ScenarioRun> start_runs)
-    : job_(job), threads_(threads), start_runs_(std::move(start_runs)), normalizers_(Normalizers(job, start_runs_)) {}
+TuneObjective::TuneObjective(const TuneJob& job,
+                             int threads,
+                             std::vector<ScenarioRun> start_runs,
+                             const ScenarioRunner* runner)
+    : job_(job),
+      threads_(threads),
+      runner_(runner),
+      start_runs_(std::move(start_runs)),
+      normalizers_(Normalizers(job, start_runs_)) {}
 
 double TuneObjective::Score(const ScenarioRun& r) const {
   const double duration = std::max(r.duration, 1e-9);
@@ -153,7 +166,7 @@ PointValue TuneObjective::Evaluate(std::vector<ScenarioRun>* runs, const std::ve
 
 PointValue TuneObjective::operator()(const std::vector<double>& unit_x) const {
   const std::unique_ptr<Gains> gains = job_.GainsWith(job_.Values(unit_x));
-  last_runs_ = RunGains(job_, *gains, job_.training, threads_);
+  last_runs_ = RunGains(job_, *gains, job_.training, threads_, runner_);
   return Evaluate(&last_runs_);
 }
 
@@ -166,7 +179,8 @@ std::vector<GainsEvaluation> EvaluateResults(const TuneJob& job,
                                              const TuneObjective& objective,
                                              const std::vector<ScenarioRun>& start_runs,
                                              const std::vector<double>& best_values,
-                                             int threads) {
+                                             int threads,
+                                             const ScenarioRunner* runner) {
   std::vector<std::pair<std::string, std::shared_ptr<const Gains>>> gains = {
       {"start", job.start_gains}, {"tuned", std::shared_ptr<const Gains>(job.GainsWith(best_values))}};
   for (const ReferenceGains& r : job.references) gains.emplace_back(r.label, r.gains);
@@ -177,10 +191,10 @@ std::vector<GainsEvaluation> EvaluateResults(const TuneJob& job,
     e.label = label;
     e.gains = g;
     // the start gains' training runs were simulated before the search (they fixed the normalizers)
-    e.training = label == "start" ? start_runs : RunGains(job, *g, job.training, threads);
+    e.training = label == "start" ? start_runs : RunGains(job, *g, job.training, threads, runner);
     e.training_value = objective.Evaluate(&e.training);
     if (!job.validation.empty()) {
-      e.validation = RunGains(job, *g, job.validation, threads);
+      e.validation = RunGains(job, *g, job.validation, threads, runner);
       if (label == "start") start_validation = e.validation;
       e.validation_value = objective.Evaluate(&e.validation, &start_validation);
     }
@@ -197,8 +211,9 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
   out.threads = ResolveThreads(options.threads);
 
   // the starting gains fix the normalizers
-  const std::vector<ScenarioRun> start_runs = RunGains(job, *job.start_gains, job.training, out.threads);
-  const TuneObjective objective(job, out.threads, start_runs);
+  const ScenarioRunner* runner = options.runner ? &options.runner : nullptr;
+  const std::vector<ScenarioRun> start_runs = RunGains(job, *job.start_gains, job.training, out.threads, runner);
+  const TuneObjective objective(job, out.threads, start_runs, runner);
   out.normalizers = objective.normalizers();
 
   OptimizationProblem problem;
@@ -222,6 +237,7 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
   hooks.stop_requested = options.stop_requested;
   hooks.replay = options.replay;
   hooks.elapsed_before_s = options.elapsed_before_s;
+  hooks.agree = options.agree;
   out.search = Optimize(problem, job.search, hooks);
   out.interrupted = out.search.termination.rfind("stopped on request", 0) == 0;
   // no evaluation at all (stopped before the first): the best values are the start's
@@ -237,7 +253,7 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
                     "Best so far (interrupted after " + std::to_string(out.search.evaluations) + " evaluations).");
     return out;
   }
-  out.evaluations = EvaluateResults(job, objective, start_runs, out.best_values, out.threads);
+  out.evaluations = EvaluateResults(job, objective, start_runs, out.best_values, out.threads, runner);
   out.wall_time_s = options.elapsed_before_s + Elapsed(t0);
   return out;
 }

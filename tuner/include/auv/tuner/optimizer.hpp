@@ -107,6 +107,10 @@ struct SearchHooks {
   /// Evaluations of an earlier, interrupted run of the same problem and options; they are replayed.
   const std::vector<EvaluationRecord>* replay{nullptr};
   double elapsed_before_s{0};  // s, wall time already spent (resume), counted against the budget
+  /// A search replicated on several processes (MPI ranks): combines this process's decision to
+  /// stop (signal, wall time) with every other's, true when any stops, so that all stop at the
+  /// same evaluation. Called once before each evaluation that is not replayed; empty: one process.
+  std::function<bool(bool)> agree;
 };
 
 /// True for the names Optimize accepts as global / local algorithms.

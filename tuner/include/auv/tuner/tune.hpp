@@ -37,17 +37,30 @@ struct ScenarioRun {
   bool completed() const { return outcome == Outcome::kCompleted && !invalid_gains; }
 };
 
-/// Simulates `gains` (of job.controller) on every scenario of `set`, on `threads` threads.
+/// Runs `count` simulations, run(i, &(*runs)[i]) for every i (runs is sized by the caller), on
+/// `threads` threads. A distributed runner (MPI) runs a share of them on this process and gathers
+/// the others, as long as every process ends with every run.
+using ScenarioRunner = std::function<void(int count,
+                                          int threads,
+                                          const std::function<void(int, ScenarioRun*)>& run,
+                                          std::vector<ScenarioRun>* runs)>;
+
+/// Simulates `gains` (of job.controller) on every scenario of `set`, on `threads` threads (through
+/// `runner` when given).
 std::vector<ScenarioRun> RunGains(const TuneJob& job,
                                   const Gains& gains,
                                   const std::vector<JobScenario>& set,
-                                  int threads);
+                                  int threads,
+                                  const ScenarioRunner* runner = nullptr);
 
 /// The job's objective over the unit cube; also the scorer of reported runs.
 class TuneObjective {
  public:
   /// `start_runs`: the training runs at the starting gains (normalizers, relative constraints).
-  TuneObjective(const TuneJob& job, int threads, std::vector<ScenarioRun> start_runs);
+  TuneObjective(const TuneJob& job,
+                int threads,
+                std::vector<ScenarioRun> start_runs,
+                const ScenarioRunner* runner = nullptr);
   /// Runs the training set at the gains of `unit_x`; the runs are kept until the next call.
   PointValue operator()(const std::vector<double>& unit_x) const;
   const std::vector<ScenarioRun>& last_runs() const { return last_runs_; }
@@ -61,6 +74,7 @@ class TuneObjective {
   double Score(const ScenarioRun& r) const;
   const TuneJob& job_;
   int threads_;
+  const ScenarioRunner* runner_;
   std::vector<ScenarioRun> start_runs_;
   std::vector<double> normalizers_;
   mutable std::vector<ScenarioRun> last_runs_;  // written by operator() (called from the search thread only)
@@ -89,6 +103,10 @@ struct TuneOptions {
   /// Where checkpoints go (empty paths: none); written every job.checkpoint_every evaluations and
   /// when the search is stopped on request.
   CheckpointPolicy checkpoints;
+  /// A search replicated on MPI ranks: who runs the scenarios of an evaluation, and how the ranks
+  /// agree to stop (SearchHooks::agree). Empty: this process alone.
+  ScenarioRunner runner;
+  std::function<bool(bool)> agree;
 };
 
 struct TuneResult {
@@ -97,7 +115,8 @@ struct TuneResult {
   std::vector<double> best_values;           // parameter values
   std::vector<GainsEvaluation> evaluations;  // start, tuned, references (empty when interrupted)
   bool interrupted{false};
-  int threads{1};
+  int threads{1};  // per process
+  int ranks{1};    // MPI ranks that shared the scenarios (set by the caller)
   double wall_time_s{0};
 };
 
