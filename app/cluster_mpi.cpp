@@ -103,18 +103,9 @@ void Root(const campaign::Campaign& c,
   const std::size_t rs = RowSize();
   std::mutex mu;
   long next_run = first;  // the first run not yet handed out
-  long next_out = first;  // the first run not yet delivered
-  std::map<long, campaign::Row> pending;
+  campaign::RowsInOrder delivered(first, total, sink, o.progress);  // under mu
   std::string failure;
-  auto deliver = [&](campaign::Row row) {  // under mu
-    pending.emplace(row.run, std::move(row));
-    for (auto it = pending.find(next_out); it != pending.end(); it = pending.find(next_out)) {
-      sink(it->second);
-      pending.erase(it);
-      ++next_out;
-      if (o.progress) o.progress(next_out, total);
-    }
-  };
+  auto deliver = [&delivered](campaign::Row row) { delivered.Add(std::move(row)); };
   // rank 0's own threads take one run at a time
   std::vector<std::thread> local;
   for (int t = 0; t < threads; ++t) {
@@ -140,10 +131,10 @@ void Root(const campaign::Campaign& c,
   }
   int active = g_cluster.size - 1;  // workers not yet told to stop
   const long chunk = std::max(1, ResolveThreads(o.jobs));
-  while (active > 0 || next_out < total) {
+  while (true) {
     {
       std::lock_guard<std::mutex> lock(mu);
-      if (!failure.empty()) break;
+      if (!failure.empty() || (active == 0 && delivered.next() >= total)) break;
     }
     int flag = 0;
     MPI_Status st;

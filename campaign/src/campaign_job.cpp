@@ -23,9 +23,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& display_name,
   c.source = display_name;
   c.text = text;
   c.name = file.name;
-  if (c.name.empty() || c.name.find_first_of("/\\ ") != std::string::npos) {
-    throw root.At("name").Error("\"" + c.name + "\"", "must be a non-empty file stem without slashes or spaces");
-  }
+  tuner::CheckOutputStem(root.At("name"), c.name);
   c.description = file.description;
   c.scenarios = tuner::ResolveScenarioSet(file.scenarios, root.At("scenarios"), base_dir);
   if (c.scenarios.empty()) throw root.At("scenarios").Error("{}", "is an empty scenario set");

@@ -38,22 +38,25 @@ Row RunOne(const Campaign& c, long run) {
   return r;
 }
 
+void RowsInOrder::Add(Row row) {
+  pending_.emplace(row.run, std::move(row));
+  for (auto it = pending_.find(next_); it != pending_.end(); it = pending_.find(next_)) {
+    sink_(it->second);
+    pending_.erase(it);
+    ++next_;
+    if (progress_) progress_(next_, total_);
+  }
+}
+
 void RunCampaign(const Campaign& c, long first, const RunOptions& o, const std::function<void(const Row&)>& sink) {
   const long total = c.runs();
   if (first >= total) return;
   std::mutex mu;
-  std::map<long, Row> pending;  // finished but not yet handed on (an earlier run is still going)
-  long next = first;
+  RowsInOrder rows(first, total, sink, o.progress);
   ParallelFor(static_cast<int>(total - first), o.jobs, [&](int i) {
     Row row = RunOne(c, first + i);
     std::lock_guard<std::mutex> lock(mu);
-    pending.emplace(row.run, std::move(row));
-    for (auto it = pending.find(next); it != pending.end(); it = pending.find(next)) {
-      sink(it->second);
-      pending.erase(it);
-      ++next;
-      if (o.progress) o.progress(next, total);
-    }
+    rows.Add(std::move(row));
   });
 }
 

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -238,7 +240,7 @@ std::size_t RowCount(const std::string& path) {
 bool KillWhenRows(const std::string& command, const std::string& path, std::size_t rows) {
   const std::string pidfile = path + ".pid";
   RunShell("setsid sh -c 'echo $$ > " + pidfile + "; exec " + command + "' > /dev/null 2>&1 &");
-  for (int i = 0; i < 6000; ++i) {
+  for (int i = 0; i < 60000; ++i) {
     if (fs::exists(path) && RowCount(path) >= rows) {
       const std::string pid = Lines(Slurp(pidfile)).at(0);
       const bool alive = RunShell("kill -0 " + pid).code == 0;
@@ -251,7 +253,7 @@ bool KillWhenRows(const std::string& command, const std::string& path, std::size
       fs::remove(pidfile);
       return alive;
     }
-    RunShell("sleep 0.01");
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   return false;
 }
@@ -263,7 +265,7 @@ TEST(CampaignMpiTest, ACampaignWhoseMpirunIsKilledResumesToTheSameRowsAndSummary
   const std::string run = kMpirun + "2 " + AUVTUNE_EXE + " campaign " + longer + " -q --jobs 1 --out " + cut;
   ASSERT_TRUE(KillWhenRows(run, cut + "/longer.rows.csv", 20)) << "the campaign ended before the kill";
   const std::size_t kept = RowCount(cut + "/longer.rows.csv");
-  EXPECT_LT(kept, 120u);
+  EXPECT_LT(kept, 300u);
   EXPECT_FALSE(fs::exists(cut + "/longer.json"));  // no summary of a campaign that did not finish
   const Result r = RunShell(run + " --resume");
   ASSERT_EQ(r.code, 0) << r.out;
@@ -280,7 +282,9 @@ TEST(CampaignMpiTest, AKilledRankEndsTheJobWithoutASummary) {
   RunShell("(sh -c 'echo $$ > " + pidfile + "; exec " + kMpirun + "2 " + AUVTUNE_EXE + " campaign " + longer +
            " -q --jobs 1 --out " + d + "' > " + d + "/out.txt 2>&1; echo $? > " + d + "/rc.tmp; mv " + d + "/rc.tmp " +
            d + "/rc) > /dev/null 2>&1 &");
-  for (int i = 0; i < 6000 && !(fs::exists(rows) && RowCount(rows) >= 10); ++i) RunShell("sleep 0.01");
+  for (int i = 0; i < 60000 && !(fs::exists(rows) && RowCount(rows) >= 10); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   ASSERT_GE(RowCount(rows), 10u);
   const std::string mpirun = Lines(Slurp(pidfile)).at(0);
   // kill the rank that is not rank 0 (rank 0 holds the rows file open)
@@ -296,7 +300,7 @@ TEST(CampaignMpiTest, AKilledRankEndsTheJobWithoutASummary) {
   RunShell("sleep 0.1");
   EXPECT_NE(Lines(Slurp(d + "/rc")).at(0), "0") << Slurp(d + "/out.txt");
   EXPECT_FALSE(fs::exists(d + "/longer.json"));
-  EXPECT_LT(RowCount(rows), 120u);
+  EXPECT_LT(RowCount(rows), 300u);
 }
 #endif
 

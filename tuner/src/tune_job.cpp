@@ -277,9 +277,7 @@ TuneJob Resolve(TuneJobFile file,
   job.source = display_name;
   job.text = text;
   job.name = file.name;
-  if (job.name.empty() || job.name.find_first_of("/\\ ") != std::string::npos) {
-    throw root.At("name").Error("\"" + job.name + "\"", "must be a non-empty file stem without slashes or spaces");
-  }
+  CheckOutputStem(root.At("name"), job.name);
   job.description = file.description;
   try {
     job.controller = &FindControllerType(file.controller, "/controller");
@@ -380,6 +378,12 @@ std::vector<JobScenario> ResolveScenarioSet(const ScenarioSetSpec& spec,
 }
 
 std::string ResolveReference(const std::string& base_dir, const std::string& ref) { return Resolve(base_dir, ref); }
+
+void CheckOutputStem(const io::Location& at, const std::string& name) {
+  if (name.empty() || name.find_first_of("/\\ ") != std::string::npos) {
+    throw at.Error("\"" + name + "\"", "must be a non-empty file stem without slashes or spaces");
+  }
+}
 
 const char* AggregateName(Aggregate a) { return kAggregateNames[static_cast<std::size_t>(a)]; }
 

@@ -4,6 +4,7 @@
 /// rows file is the same whatever the threads (or ranks) and a killed campaign resumes from it.
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,27 @@ struct Row {
 
 /// Simulates run `run` of the campaign (deterministic: it depends on nothing else).
 Row RunOne(const Campaign& c, long run);
+
+/// Hands rows on in run order: a row that finishes ahead of an earlier one waits here. Not
+/// thread-safe: the caller serialises Add().
+class RowsInOrder {
+ public:
+  RowsInOrder(long first,
+              long total,
+              std::function<void(const Row&)> sink,
+              std::function<void(long done, long total)> progress)
+      : next_(first), total_(total), sink_(std::move(sink)), progress_(std::move(progress)) {}
+  /// Takes a finished row; hands on every row that is now next in order.
+  void Add(Row row);
+  /// The first run not yet handed on.
+  long next() const { return next_; }
+
+ private:
+  long next_, total_;
+  std::function<void(const Row&)> sink_;
+  std::function<void(long, long)> progress_;
+  std::map<long, Row> pending_;
+};
 
 struct RunOptions {
   int jobs{0};                                   // threads (0: one per core)

@@ -243,6 +243,8 @@ double TuneMetric(const Metrics& m, const std::string& metric, double t_end);
 std::vector<JobScenario> ResolveScenarioSet(const ScenarioSetSpec& spec,
                                             const io::Location& at,
                                             const std::string& base_dir);
+/// Throws (at `at`) unless `name` can be an output file stem: non-empty, without slashes or spaces.
+void CheckOutputStem(const io::Location& at, const std::string& name);
 /// A file referenced from a job: relative to `base_dir` when it exists there, else as given
 /// (embedded names).
 std::string ResolveReference(const std::string& base_dir, const std::string& ref);
