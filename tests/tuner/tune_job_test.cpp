@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -195,6 +196,41 @@ TEST(TuneJobTest, GeneratorArraysGiveUniqueNamesAndCanSetAnExplicitNominalVehicl
   j["training"]["generated"][1].erase("nominal_factor");
   j["training"]["generated"][1]["nominal_vehicle"] = "no_such_vehicle.json";
   ExpectRejected(j, "/training/generated/1/nominal_vehicle", "cannot be loaded");
+}
+
+// sensor-noise seeds and plants drawn per scenario, after the other draws (which stay as they were)
+TEST(TuneJobTest, GeneratorsCanDrawSensorSeedsAndPlantsWithoutChangingTheOtherDraws) {
+  json j = GoodJob();
+  const std::string remus = std::string(AUV_SOURCE_DIR) + "/configs/scenarios/remus_helix.json";
+  j["training"] = {{"generated", {{"base", remus}, {"count", 6}, {"seed", 3}, {"current_speed", {0.1, 0.4}}}}};
+  j["controller"] = "dcarc";
+  j["gains"] = std::string(AUV_SOURCE_DIR) + "/configs/gains/remus/dcarc.rescaled.json";
+  j["parameters"] = {{{"name", "k1[0]"}, {"lower", 0.1}, {"upper", 2.0}}};
+  const TuneJob plain = Parse(j);
+  j["training"]["generated"]["sensor_seeds"] = true;
+  j["training"]["generated"]["vehicles"] = {std::string(AUV_SOURCE_DIR) + "/configs/vehicles/remus100.json",
+                                            std::string(AUV_SOURCE_DIR) + "/configs/vehicles/paper.json"};
+  const TuneJob varied = Parse(j);
+  std::set<int> seeds;
+  std::set<double> masses;
+  for (std::size_t k = 0; k < 6; ++k) {
+    const Scenario& a = plain.training[k].scenario;
+    const Scenario& b = varied.training[k].scenario;
+    EXPECT_EQ(a.current.speed, b.current.speed) << k;  // the earlier draws are unchanged
+    EXPECT_EQ(a.initial.position, b.initial.position) << k;
+    seeds.insert(b.sensors.seed);
+    masses.insert(b.vehicle.m11);
+  }
+  EXPECT_EQ(seeds.size(), 6u);
+  EXPECT_EQ(masses.size(), 2u);  // both plants drawn
+  EXPECT_EQ(Parse(j).training[4].scenario.sensors.seed, varied.training[4].scenario.sensors.seed);  // seeded
+  // the paper scenario has no sensors to seed; a missing plant file is named
+  json bad = GoodJob();
+  bad["training"] = {{"generated", {{"base", "short_a.json"}, {"sensor_seeds", true}}}};
+  ExpectRejected(bad, "/training/generated/sensor_seeds", "sensors are off");
+  bad["training"]["generated"].erase("sensor_seeds");
+  bad["training"]["generated"]["vehicles"] = {"none.json"};
+  ExpectRejected(bad, "/training/generated/vehicles/0", "cannot be loaded");
 }
 
 // scoring: per-scenario weighted normalised sums, and the three aggregates

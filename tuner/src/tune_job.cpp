@@ -114,7 +114,20 @@ std::vector<JobScenario> Generate(const GeneratorSpec& g, const Location& at, co
           .Error("\"" + g.nominal_vehicle + "\"", std::string("cannot be loaded: ") + e.what());
     }
   }
+  if (g.sensor_seeds && !base.sensors.enabled) {
+    throw at.At("sensor_seeds").Error("true", "the base scenario's sensors are off: there is no noise to seed");
+  }
+  std::vector<VehicleParams> plants;
+  for (std::size_t i = 0; i < g.vehicles.size(); ++i) {
+    try {
+      plants.push_back(LoadVehicle(Resolve(base_dir, g.vehicles[i])));
+    } catch (const ConfigError& e) {
+      throw at.At("vehicles").At(i).Error("\"" + g.vehicles[i] + "\"", std::string("cannot be loaded: ") + e.what());
+    }
+  }
   std::mt19937_64 rng(static_cast<std::uint64_t>(g.seed));
+  // sensor seeds and plants from a stream of their own, so that a generator keeps its other draws
+  std::mt19937_64 extra(static_cast<std::uint64_t>(g.seed) ^ 0x9E3779B97F4A7C15ull);
   std::vector<JobScenario> out;
   for (int k = 0; k < g.count; ++k) {
     JobScenario js{base, ""};
@@ -132,12 +145,21 @@ std::vector<JobScenario> Generate(const GeneratorSpec& g, const Location& at, co
     const double jx = Draw(&rng, -g.initial_jitter_m[1], g.initial_jitter_m[1]);
     const double jy = Draw(&rng, -g.initial_jitter_m[1], g.initial_jitter_m[1]);
     s.initial.position += g.initial_offset_m + Eigen::Vector3d(jx, jy, 0.0);
+    std::size_t plant = 0;
+    if (g.sensor_seeds) s.sensors.seed = static_cast<int>(extra() % 2147483647u);
+    if (!plants.empty()) {
+      plant =
+          std::min(plants.size() - 1, static_cast<std::size_t>(Uniform01(&extra) * static_cast<double>(plants.size())));
+      s.vehicle = plants[plant];
+    }
     s.name = base.name + "." + (set >= 0 ? std::to_string(set) : std::string()) + "g" + std::to_string(k);
     js.origin = g.base + " with current " + std::string(CurrentParams::kKindNames[static_cast<int>(s.current.kind)]) +
                 " V " + FormatFixed(s.current.speed, 3) + " m/s, beta " + FormatFixed(s.current.beta_deg, 1) +
                 " deg; nominal " + (has_nominal_vehicle ? g.nominal_vehicle : "x" + FormatFixed(s.nominal.factor, 3)) +
                 "; initial position (" + FormatFixed(s.initial.position.x(), 2) + ", " +
-                FormatFixed(s.initial.position.y(), 2) + ", " + FormatFixed(s.initial.position.z(), 2) + ") m";
+                FormatFixed(s.initial.position.y(), 2) + ", " + FormatFixed(s.initial.position.z(), 2) + ") m" +
+                (g.sensor_seeds ? "; sensor seed " + std::to_string(s.sensors.seed) : std::string()) +
+                (plants.empty() ? std::string() : "; vehicle " + g.vehicles[plant]);
     s.description = js.origin;
     try {
       s.Validate();

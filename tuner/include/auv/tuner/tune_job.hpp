@@ -64,6 +64,8 @@ struct GeneratorSpec {
   std::string nominal_vehicle;                      // a vehicle file the controllers believe (e.g. a fitted one)
   Eigen::Vector3d initial_offset_m{0.0, 0.0, 0.0};  // m, added to the base's initial position
   Eigen::Vector2d initial_jitter_m{0.0, 0.0};       // m, [0, j]: uniform in [-j, j] on x and y
+  bool sensor_seeds{false};                          // each draw its own sensor-noise seed
+  std::vector<std::string> vehicles;                 // plants, one drawn uniformly per draw
 
   void VisitFields(FieldVisitor& v) {
     v.Text("base", &base, "the scenario varied (file, relative to the job, or embedded name)", Presence::kRequired);
@@ -92,6 +94,10 @@ struct GeneratorSpec {
             NonNegative(),
             "m",
             "[0, j]: a uniform offset in [-j, j] on x and y of each draw");
+    v.Flag("sensor_seeds", &sensor_seeds, "draw a sensor-noise seed per scenario (the base's sensors must be on)");
+    v.Texts("vehicles",
+            &vehicles,
+            "vehicle files (relative to the job) the plant of each draw is drawn from, uniformly (empty: the base's)");
   }
 };
 
