@@ -183,8 +183,12 @@ TEST(CampaignCliTest, BadCampaignsExitTwoNamingTheField) {
 
 #ifdef AUVTUNE_MPIEXEC
 // as root, OpenMPI needs both variables; --oversubscribe allows 3 ranks on 2 cores
-const std::string kMpirun = std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
-                            AUVTUNE_MPIEXEC + " --oversubscribe -np ";
+// OpenMPI unloads its plugins in MPI_Finalize and leaves allocations behind that LeakSanitizer can
+// neither attribute nor suppress: under the sanitizer build, leaks are checked in every run without
+// mpirun and not in the ranks (the other checks stay on)
+const std::string kMpirun =
+    std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" ") +
+    AUVTUNE_MPIEXEC + " --oversubscribe -np ";
 
 TEST(CampaignMpiTest, OneTwoAndThreeRanksGiveTheRowsAndSummaryOfOneProcess) {
   const std::string single = FreshDir("mpi_single");
@@ -207,7 +211,7 @@ TEST(CampaignMpiTest, OneTwoAndThreeRanksGiveTheRowsAndSummaryOfOneProcess) {
 TEST(CampaignMpiTest, MoreRanksThanRunsWarnsAndLeavesRanksIdle) {
   json tiny = SmallCampaign();
   tiny["name"] = "tiny";
-  tiny["entries"] = {tiny["entries"][0]};
+  tiny["entries"] = json::array({tiny["entries"][0]});
   tiny["scenarios"]["generated"]["count"] = 1;
   const std::string d = FreshDir("mpi_idle");
   const std::string file = d + "/tiny.json";
@@ -235,8 +239,8 @@ std::size_t RowCount(const std::string& path) {
   return lines < 2 ? 0 : lines - 2;
 }
 
-// starts `command` in a process group of its own; kills the group (SIGKILL) once `path` holds
-// `rows` rows; returns whether the kill came before the command ended
+// starts `command` (mpirun) in a process group of its own; kills it and its ranks (SIGKILL) once
+// `path` holds `rows` rows; returns whether the kill came before the command ended
 bool KillWhenRows(const std::string& command, const std::string& path, std::size_t rows) {
   const std::string pidfile = path + ".pid";
   RunShell("setsid sh -c 'echo $$ > " + pidfile + "; exec " + command + "' > /dev/null 2>&1 &");
@@ -244,7 +248,10 @@ bool KillWhenRows(const std::string& command, const std::string& path, std::size
     if (fs::exists(path) && RowCount(path) >= rows) {
       const std::string pid = Lines(Slurp(pidfile)).at(0);
       const bool alive = RunShell("kill -0 " + pid).code == 0;
-      RunShell("kill -9 -" + pid);
+      // mpirun and its ranks at once, as a scheduler ends a job (the ranks are mpirun's children)
+      std::string ranks;
+      for (const std::string& child : Lines(RunShell("pgrep -P " + pid).out)) ranks += " " + child;
+      RunShell("kill -9 " + pid + ranks + " ; kill -9 -" + pid);
       // until no process is left in the group, and none holds the rows file open
       for (int k = 0; k < 500 && RunShell("kill -0 -" + pid).code == 0; ++k) RunShell("sleep 0.01");
       for (int k = 0; k < 500 && RunShell("ls -l /proc/*/fd 2>/dev/null | grep -q " + path).code == 0; ++k) {
@@ -265,7 +272,7 @@ TEST(CampaignMpiTest, ACampaignWhoseMpirunIsKilledResumesToTheSameRowsAndSummary
   const std::string run = kMpirun + "2 " + AUVTUNE_EXE + " campaign " + longer + " -q --jobs 1 --out " + cut;
   ASSERT_TRUE(KillWhenRows(run, cut + "/longer.rows.csv", 20)) << "the campaign ended before the kill";
   const std::size_t kept = RowCount(cut + "/longer.rows.csv");
-  EXPECT_LT(kept, 300u);
+  EXPECT_LT(kept, 120u);
   EXPECT_FALSE(fs::exists(cut + "/longer.json"));  // no summary of a campaign that did not finish
   const Result r = RunShell(run + " --resume");
   ASSERT_EQ(r.code, 0) << r.out;
@@ -300,7 +307,7 @@ TEST(CampaignMpiTest, AKilledRankEndsTheJobWithoutASummary) {
   RunShell("sleep 0.1");
   EXPECT_NE(Lines(Slurp(d + "/rc")).at(0), "0") << Slurp(d + "/out.txt");
   EXPECT_FALSE(fs::exists(d + "/longer.json"));
-  EXPECT_LT(RowCount(rows), 300u);
+  EXPECT_LT(RowCount(rows), 120u);
 }
 #endif
 
