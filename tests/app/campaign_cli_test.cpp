@@ -183,18 +183,7 @@ TEST(CampaignCliTest, BadCampaignsExitTwoNamingTheField) {
 
 #ifdef AUVTUNE_MPIEXEC
 // as root, OpenMPI needs both variables; --oversubscribe allows 3 ranks on 2 cores
-// OpenMPI unloads its plugins in MPI_Finalize and leaves allocations behind that LeakSanitizer can
-// neither attribute nor suppress: under the sanitizer build, leaks are checked in every run without
-// mpirun and not in the ranks (the other checks stay on)
-std::string MpirunPrefix() {
-  // mpirun's session files go into the test's own folder (OpenMPI puts them in TMPDIR)
-  const std::string session = auv::test::TestPath("ompi_session");
-  fs::create_directories(session);
-  return "env TMPDIR=" + session +
-         " OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" " +
-         AUVTUNE_MPIEXEC + " --oversubscribe -np ";
-}
-#define kMpirun MpirunPrefix()
+#define kMpirun MpirunPrefix(AUVTUNE_MPIEXEC)
 
 TEST(CampaignMpiTest, OneTwoAndThreeRanksGiveTheRowsAndSummaryOfOneProcess) {
   const std::string single = FreshDir("mpi_single");

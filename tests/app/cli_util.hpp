@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -47,6 +48,20 @@ inline std::string Slurp(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+
+// `mpiexec` as the MPI tests run it, up to "-np ": as root (OpenMPI needs both variables), more
+// ranks than cores allowed, its session files in the test's own folder (OpenMPI puts them under
+// TMPDIR). OpenMPI unloads its plugins in MPI_Finalize and leaves allocations behind that
+// LeakSanitizer can neither attribute nor suppress: under the sanitizer build, leaks are checked in
+// every run without mpirun and not in the ranks (the other checks stay on).
+inline std::string MpirunPrefix(const std::string& mpiexec) {
+  const std::string session = auv::test::TestPath("ompi_session");
+  std::filesystem::create_directories(session);
+  return "env TMPDIR=" + session +
+         " OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" " +
+         mpiexec + " --oversubscribe -np ";
 }
 
 }  // namespace
