@@ -1,8 +1,9 @@
 #pragma once
 // The ranks of an MPI job. auvtune is one binary: built with MPI when CMake finds it (Debian's
 // OpenMPI), it starts MPI only when mpirun (or srun) launched it; otherwise it is one rank, and
-// every command works as without MPI. `campaign` spreads its runs, and `tune` the scenarios of each
-// evaluation, over every rank and their threads; the other commands run on rank 0 alone.
+// every command works as without MPI. `campaign` spreads its runs, and `tune` its independent starts
+// and the scenarios of each evaluation, over every rank and their threads; the other commands run
+// on rank 0 alone.
 
 #include <functional>
 #include <string>
@@ -53,5 +54,11 @@ void RunCampaignOnCluster(const campaign::Campaign& c,
 tuner::ScenarioRunner ClusterScenarioRunner();
 /// The ranks' agreement to stop (any rank's signal or wall-time budget stops all); empty on one rank.
 std::function<bool(bool)> ClusterAgreement();
+/// For `tune` on several ranks: the search's K independent starts run on min(K, size) groups of
+/// ranks at once (group g: the ranks r with r mod groups = g; it runs starts g, g + groups, ...),
+/// each group sharing the scenarios of its evaluations (and its agreement to stop); the starts'
+/// results then go to every rank, so that all take the same path after them. With S scenarios a
+/// job uses up to S x K ranks. Empty (one after the other) on one rank.
+tuner::StartRunner ClusterStartRunner();
 
 }  // namespace auv::app

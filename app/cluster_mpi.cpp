@@ -1,4 +1,5 @@
-// auvtune built with MPI: the ranks of an mpirun job, and the campaign's runs handed out by rank 0.
+// auvtune built with MPI: the ranks of an mpirun job, the campaign's runs handed out by rank 0, and
+// the tune search's starts and scenarios shared out over groups of ranks.
 //
 // Rank 0 keeps the work counter and the rows: its main thread answers requests and receives rows
 // (the only thread that calls MPI: MPI_THREAD_FUNNELED), while its `jobs` threads take runs one at
@@ -28,6 +29,9 @@ namespace {
 
 Cluster g_cluster;
 bool g_started = false;
+// the ranks that share the evaluations of `tune`: all of them, or, while the independent starts
+// run, the group of the rank's start
+MPI_Comm g_eval = MPI_COMM_WORLD;
 
 constexpr int kTagRequest = 1;  // worker -> root: give me runs
 constexpr int kTagAssign = 2;   // root -> worker: [begin, end); empty: stop
@@ -218,6 +222,73 @@ std::string TakeText(const char** p) {
   return s;
 }
 
+template <class T>
+void AppendValue(std::string* out, T v) {
+  Append(out, &v, sizeof v);
+}
+void AppendDoubles(std::string* out, const std::vector<double>& v) {
+  AppendValue<std::uint64_t>(out, v.size());
+  Append(out, v.data(), v.size() * sizeof(double));
+}
+std::vector<double> TakeDoubles(const char** p) {
+  std::vector<double> v(Take<std::uint64_t>(p));
+  std::memcpy(v.data(), *p, v.size() * sizeof(double));
+  *p += v.size() * sizeof(double);
+  return v;
+}
+
+// a start's result as bytes, after its index
+void PackStart(int s, const tuner::StartResult& r, std::string* out) {
+  AppendValue<std::int32_t>(out, s);
+  AppendText(out, r.phase);
+  AppendValue<std::int32_t>(out, r.cache_hits);
+  AppendValue<std::int32_t>(out, r.stopped);
+  AppendText(out, r.stop_reason);
+  AppendValue<std::int32_t>(out, r.code);
+  AppendValue<std::int32_t>(out, r.group);
+  AppendValue<std::uint64_t>(out, r.records.size());
+  for (const tuner::EvaluationRecord& e : r.records) {
+    AppendValue<std::int32_t>(out, e.replayed);
+    AppendDoubles(out, e.x);
+    AppendValue<double>(out, e.value.objective);
+    AppendDoubles(out, e.value.constraints);
+  }
+}
+tuner::StartResult TakeStart(const char** p) {
+  tuner::StartResult r;
+  r.phase = TakeText(p);
+  r.cache_hits = Take<std::int32_t>(p);
+  r.stopped = Take<std::int32_t>(p) != 0;
+  r.stop_reason = TakeText(p);
+  r.code = Take<std::int32_t>(p);
+  r.group = Take<std::int32_t>(p);
+  r.records.resize(Take<std::uint64_t>(p));
+  for (tuner::EvaluationRecord& e : r.records) {
+    e.replayed = Take<std::int32_t>(p) != 0;
+    e.x = TakeDoubles(p);
+    e.value.objective = Take<double>(p);
+    e.value.constraints = TakeDoubles(p);
+  }
+  return r;
+}
+
+// every rank's bytes, concatenated in rank order, on every rank of `comm`
+std::string AllGather(const std::string& bytes, MPI_Comm comm) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  const int n = static_cast<int>(bytes.size());
+  std::vector<int> sizes(static_cast<std::size_t>(size)), offsets(sizes.size());
+  MPI_Allgather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, comm);
+  int total = 0;
+  for (std::size_t r = 0; r < sizes.size(); ++r) {
+    offsets[r] = total;
+    total += sizes[r];
+  }
+  std::string all(static_cast<std::size_t>(total), '\0');
+  MPI_Allgatherv(bytes.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, comm);
+  return all;
+}
+
 }  // namespace
 
 tuner::ScenarioRunner ClusterScenarioRunner() {
@@ -226,23 +297,16 @@ tuner::ScenarioRunner ClusterScenarioRunner() {
             int threads,
             const std::function<void(int, tuner::ScenarioRun*)>& run,
             std::vector<tuner::ScenarioRun>* runs) {
+    int rank = 0, size = 1;
+    MPI_Comm_rank(g_eval, &rank);
+    MPI_Comm_size(g_eval, &size);
     // this rank's share: i = rank, rank + size, ...
     std::vector<int> mine;
-    for (int i = g_cluster.rank; i < count; i += g_cluster.size) mine.push_back(i);
+    for (int i = rank; i < count; i += size) mine.push_back(i);
     ParallelFor(static_cast<int>(mine.size()), threads, [&](int k) { run(mine[k], &(*runs)[mine[k]]); });
     std::string bytes;
     for (int i : mine) PackRun(i, (*runs)[i], &bytes);
-    // every rank's bytes to every rank
-    const int n = static_cast<int>(bytes.size());
-    std::vector<int> sizes(static_cast<std::size_t>(g_cluster.size)), offsets(sizes.size());
-    MPI_Allgather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD);
-    int total = 0;
-    for (std::size_t r = 0; r < sizes.size(); ++r) {
-      offsets[r] = total;
-      total += sizes[r];
-    }
-    std::string all(static_cast<std::size_t>(total), '\0');
-    MPI_Allgatherv(bytes.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, MPI_COMM_WORLD);
+    const std::string all = AllGather(bytes, g_eval);
     const char* p = all.data();
     const char* end = p + all.size();
     while (p < end) {
@@ -260,11 +324,51 @@ tuner::ScenarioRunner ClusterScenarioRunner() {
   };
 }
 
+tuner::StartRunner ClusterStartRunner() {
+  if (g_cluster.size == 1) return {};
+  return [](int count, const std::function<tuner::StartResult(int)>& run) {
+    std::vector<tuner::StartResult> out(static_cast<std::size_t>(count));
+    const int groups = std::min(count, g_cluster.size);
+    if (groups <= 1) {
+      for (int s = 0; s < count; ++s) out[static_cast<std::size_t>(s)] = run(s);
+      return out;
+    }
+    // group g (the ranks r with r mod groups = g) runs starts g, g + groups, ..., sharing the
+    // scenarios of each evaluation; its first rank sends the results to every rank
+    const int color = g_cluster.rank % groups;
+    MPI_Comm group;
+    MPI_Comm_split(MPI_COMM_WORLD, color, g_cluster.rank, &group);
+    int group_rank = 0;
+    MPI_Comm_rank(group, &group_rank);
+    g_eval = group;
+    std::string bytes;
+    try {
+      for (int s = color; s < count; s += groups) {
+        tuner::StartResult r = run(s);
+        r.group = color;
+        if (group_rank == 0) PackStart(s, r, &bytes);
+      }
+    } catch (const std::exception& e) {
+      Abort("rank " + std::to_string(g_cluster.rank) + ": " + e.what());
+    }
+    g_eval = MPI_COMM_WORLD;
+    MPI_Comm_free(&group);
+    const std::string all = AllGather(bytes, MPI_COMM_WORLD);
+    const char* p = all.data();
+    const char* end = p + all.size();
+    while (p < end) {
+      const int s = Take<std::int32_t>(&p);
+      out[static_cast<std::size_t>(s)] = TakeStart(&p);
+    }
+    return out;
+  };
+}
+
 std::function<bool(bool)> ClusterAgreement() {
   if (g_cluster.size == 1) return {};
-  return [](bool stop) {
+  return [](bool stop) {  // among the ranks that share the evaluations
     int local = stop ? 1 : 0, any = 0;
-    MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
+    MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_LOR, g_eval);
     return any != 0;
   };
 }

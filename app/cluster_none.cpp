@@ -18,6 +18,7 @@ long ShareFromRoot(long value) { return value; }
 
 tuner::ScenarioRunner ClusterScenarioRunner() { return {}; }
 std::function<bool(bool)> ClusterAgreement() { return {}; }
+tuner::StartRunner ClusterStartRunner() { return {}; }
 
 void RunCampaignOnCluster(const campaign::Campaign& c,
                           long first,

@@ -96,10 +96,12 @@ int Tune(const TuneArgs& a) {
                  a.resume.c_str(),
                  replay.size());
   }
-  // on several MPI ranks every rank runs the same search; rank 0 alone writes and reports
+  // on several MPI ranks every rank runs the same search (its starts at once on groups of ranks);
+  // rank 0 alone writes and reports
   const Cluster& cluster = ThisCluster();
   opt.runner = ClusterScenarioRunner();
   opt.agree = ClusterAgreement();
+  opt.run_starts = ClusterStartRunner();
   if (!cluster.root()) opt.checkpoints = CheckpointPolicy{};
   if (cluster.root()) fs::create_directory(a.out);  // everything read and checked: the outputs may go
 

@@ -44,13 +44,17 @@ Json SearchJson(const TuneJob& job, const TuneResult& r) {
   s["seed"] = Json(job.search.seed);
   s["max_evaluations"] = Json(job.search.max_evaluations);
   s["global_share"] = Json(job.search.global_share);
+  s["start_points"] = Json(job.search.start_points);
+  s["polish_from"] = Json(job.search.polish_from);
   s["max_wall_time_s"] = Json(job.search.max_wall_time_s);
   s["phases"] = Json(r.search.phases);
   s["termination"] = Json(r.search.termination);
   s["evaluations"] = Json(r.search.evaluations);
   s["replayed_evaluations"] = Json(r.search.replayed);
+  s["repeated_points"] = Json(r.search.cache_hits);
   s["threads"] = Json(r.threads);
   s["ranks"] = Json(r.ranks);
+  s["start_groups"] = Json(r.search.start_groups);
   s["best_evaluation"] = Json(r.search.best_index);
   s["feasible"] = Json(r.search.feasible);
   return s;

@@ -222,8 +222,9 @@ namespace {
 
 #define kMpirun MpirunPrefix(AUVTUNE_MPIEXEC)
 
-// every rank runs the same search and the scenarios of each evaluation are shared out: the gains
-// and the report (but its rank count and wall times) are those of one process on one thread
+// the starts run on groups of ranks, and the scenarios of each evaluation are shared out in a
+// group: the gains and the report (but its rank counts and wall times) are those of one process on
+// one thread
 TEST(TuneMpiTest, OneTwoAndThreeRanksGiveTheGainsAndReportOfOneProcess) {
   const std::string single = FreshDir("mpi_t1");
   ASSERT_EQ(RunAuvtune("tune " + kJob + " -q --jobs 1 --out " + single).code, 0);
@@ -237,6 +238,8 @@ TEST(TuneMpiTest, OneTwoAndThreeRanksGiveTheGainsAndReportOfOneProcess) {
     const json b = json::parse(Slurp(d + "/short_job.report.json"));
     EXPECT_EQ(Deterministic(b), Deterministic(a)) << np;
     EXPECT_EQ(b["search"]["ranks"], np);
+    // the job's two starts ran at once, on two groups of ranks, from two ranks on
+    EXPECT_EQ(b["search"]["start_groups"], std::min(np, 2));
     EXPECT_EQ(Slurp(d + "/short_job.md"), Slurp(single + "/short_job.md")) << np;
   }
 }

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <map>
 #include <vector>
 
 #include "auv/tuner/tune_job.hpp"
@@ -193,11 +195,95 @@ TEST(OptimizerTest, ReplayOfAnInterruptedSearchGivesTheUninterruptedResult) {
   resume.replay = &part.history;
   const OptimizeResult rest = Optimize(Problem(resumed_bowl), o, resume);
   EXPECT_EQ(rest.replayed, 40);
-  EXPECT_EQ(rest.replay_mismatch_at, -1);
   EXPECT_EQ(resumed_bowl.calls, full.evaluations - 40);
   EXPECT_EQ(rest.evaluations, full.evaluations);
   EXPECT_EQ(rest.best_x, full.best_x);
   EXPECT_EQ(rest.best.objective, full.best.objective);
+}
+
+// every point is evaluated once: a start answers its own repeated points, the polish every point
+// evaluated before it (its first point, the best so far, among them), and a known point is never
+// evaluated; the budget is spent on new points only
+TEST(OptimizerTest, TheCacheNeverEvaluatesAPointTwiceAndTheBudgetCountsOnlyNewPoints) {
+  for (const char* local : {"LN_BOBYQA", "LN_COBYLA", "LN_SBPLX"}) {
+    const Bowl bowl;
+    OptimizationProblem p = Problem(bowl);
+    std::map<std::vector<double>, int> seen;
+    p.evaluate = [&](const std::vector<double>& x) {
+      ++seen[x];
+      return bowl(x);
+    };
+    p.known.emplace_back(p.start, bowl(p.start));
+    SearchOptions o;
+    o.global = "GN_ISRES";
+    o.local = local;
+    o.starts = 3;
+    o.max_evaluations = 200;
+    o.polish_from = 2;
+    const OptimizeResult r = Optimize(p, o, {});
+    for (const auto& [x, n] : seen) EXPECT_EQ(n, 1) << local << ": a point was evaluated " << n << " times";
+    EXPECT_EQ(seen.count(p.start), 0u) << local << ": the known start was evaluated";
+    EXPECT_EQ(r.evaluations, static_cast<int>(seen.size())) << local;
+    EXPECT_LE(r.evaluations, o.max_evaluations) << local << ": " << r.termination;
+    EXPECT_GT(r.cache_hits, 0) << local << ": the polishes begin at evaluated points";
+    EXPECT_EQ(r.phases.size(), 5u) << local;  // three starts, two polishes
+  }
+}
+
+// the starts are independent: run in any order (as on groups of processes) they give the search
+// of one process, to the bit
+TEST(OptimizerTest, StartsRunInAnyOrderGiveTheSameSearch) {
+  for (const char* points : {"random", "lds"}) {
+    SearchOptions o;
+    o.global = "GN_CRS2_LM";
+    o.local = "LN_BOBYQA";
+    o.starts = 4;
+    o.start_points = points;
+    o.max_evaluations = 160;
+    const Bowl b1, b2;
+    const OptimizeResult in_order = Optimize(Problem(b1), o, {});
+    SearchHooks reversed;
+    reversed.run_starts = [](int count, const std::function<StartResult(int)>& run) {
+      std::vector<StartResult> out(static_cast<std::size_t>(count));
+      for (int s = count - 1; s >= 0; --s) {
+        out[static_cast<std::size_t>(s)] = run(s);
+        out[static_cast<std::size_t>(s)].group = s % 2;
+      }
+      return out;
+    };
+    const OptimizeResult any_order = Optimize(Problem(b2), o, reversed);
+    ASSERT_EQ(any_order.history.size(), in_order.history.size()) << points;
+    for (std::size_t i = 0; i < in_order.history.size(); ++i) {
+      EXPECT_EQ(any_order.history[i].x, in_order.history[i].x) << points << " evaluation " << i;
+      EXPECT_EQ(any_order.history[i].phase, in_order.history[i].phase) << points;
+    }
+    EXPECT_EQ(any_order.best_x, in_order.best_x) << points;
+    EXPECT_EQ(any_order.phases, in_order.phases) << points;
+    EXPECT_EQ(any_order.start_groups, 2) << points;
+    EXPECT_EQ(in_order.start_groups, 1) << points;
+  }
+}
+
+// the spread starts lie in the cube and differ from one another and from the random ones
+TEST(OptimizerTest, LowDiscrepancyStartsAreSpreadOverTheCube) {
+  SearchOptions o;
+  o.global = "GN_CRS2_LM";
+  o.local = "";
+  o.starts = 16;
+  o.max_evaluations = 16;  // one evaluation per start: its start point
+  o.start_points = "lds";
+  const Bowl bowl;
+  const OptimizeResult r = Optimize(Problem(bowl), o, {});
+  ASSERT_EQ(r.history.size(), 16u);
+  // 16 points of a 2-D Halton sequence: every quarter of the first axis holds 4 of them
+  int quarter[4] = {0, 0, 0, 0};
+  for (std::size_t s = 1; s < r.history.size(); ++s) {
+    const double x = r.history[s].x[0];
+    ASSERT_GE(x, 0.0);
+    ASSERT_LT(x, 1.0);
+    ++quarter[static_cast<int>(x * 4)];
+  }
+  for (int q : quarter) EXPECT_GE(q, 3);  // 15 spread points (start 0 is the given one): 3 or 4 each
 }
 
 TEST(OptimizerTest, AnExceptionInAnEvaluationEndsTheSearchThroughItsCallerNotThroughNlopt) {

@@ -9,6 +9,7 @@
 #include <exception>
 #include <random>
 #include <stdexcept>
+#include <unordered_map>
 #include <utility>
 
 namespace auv::tuner {
@@ -70,30 +71,90 @@ class NloptHandle {
   nlopt_opt p_;
 };
 
-bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+// a unit-cube point as the key of the evaluation cache: its exact bits
+std::string Key(unsigned n, const double* x) { return std::string(reinterpret_cast<const char*>(x), n * sizeof(double)); }
+std::string Key(const std::vector<double>& x) { return Key(static_cast<unsigned>(x.size()), x.data()); }
+
+// the radical inverse of i in base b (the Halton sequence's coordinate)
+double RadicalInverse(unsigned long i, unsigned b) {
+  double f = 1.0, r = 0.0;
+  while (i > 0) {
+    f /= b;
+    r += f * static_cast<double>(i % b);
+    i /= b;
+  }
+  return r;
+}
+
+// the points of the starts: start 0 at the given point, the others random or spread (Halton
+// points shifted by one seeded random vector, modulo 1), all drawn before any start runs so that
+// every start's point is known wherever it runs
+std::vector<std::vector<double>> StartPoints(const OptimizationProblem& problem, const SearchOptions& o) {
+  static constexpr unsigned kPrimes[] = {2,  3,  5,  7,  11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53,
+                                         59, 61, 67, 71, 73, 79, 83, 89, 97, 101, 103, 107, 109, 113};
+  const std::size_t n = problem.start.size();
+  std::mt19937_64 rng(static_cast<std::uint64_t>(o.seed));
+  std::vector<std::vector<double>> points;
+  std::vector<double> x0(problem.start);
+  for (double& xi : x0) xi = std::clamp(xi, 0.0, 1.0);
+  points.push_back(x0);
+  const bool lds = o.start_points == "lds" && n <= std::size(kPrimes);
+  std::vector<double> shift(n);
+  if (lds) {
+    for (double& v : shift) v = Uniform01(&rng);
+  }
+  for (int s = 1; s < o.starts; ++s) {
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (lds) {
+        const double h = RadicalInverse(static_cast<unsigned long>(s), kPrimes[i]) + shift[i];
+        x[i] = h - std::floor(h);
+      } else {
+        x[i] = Uniform01(&rng);
+      }
+    }
+    points.push_back(std::move(x));
+  }
+  return points;
 }
 
 // the state shared by the NLopt callbacks of every phase
 class Search {
  public:
   Search(const OptimizationProblem& p, const SearchOptions& o, const SearchHooks& h)
-      : problem_(p), options_(o), hooks_(h), t0_(std::chrono::steady_clock::now()) {}
+      : problem_(p), options_(o), hooks_(h), t0_(std::chrono::steady_clock::now()) {
+    for (const auto& [x, v] : p.known) known_[Key(x)] = v;
+    if (h.replay) {
+      for (const EvaluationRecord& r : *h.replay) replay_.emplace(Key(r.x), r.value);
+    }
+  }
 
   OptimizeResult& result() { return result_; }
 
-  // runs one phase from x (in place); returns NLopt's code
-  nlopt_result RunPhase(const AlgorithmInfo& alg, int budget, bool local, std::vector<double>* x) {
+  struct Phase {
+    nlopt_result code{NLOPT_SUCCESS};
+    bool spent{false};  // the phase used its whole budget
+  };
+
+  // runs phase `index` from x (in place), answering from `cache` (grown with its evaluations)
+  Phase RunPhase(int index, const AlgorithmInfo& alg, int budget, bool local, std::vector<double>* x) {
     const unsigned n = static_cast<unsigned>(problem_.dimension);
     const bool constrained = problem_.constraint_count > 0;
     const bool auglag = constrained && !alg.constraints;
     const std::string what = std::string(local ? "local " : "global ") + alg.name;
     const std::string how =
         constrained ? auglag ? "; constraints by augmented Lagrangian (AUGLAG)" : "; constraints native" : "";
-    result_.phases.push_back(what + ", " + std::to_string(budget) + " evaluations budgeted" + how);
-    phase_ = static_cast<int>(result_.phases.size()) - 1;
-    const int before = result_.evaluations;
+    if (result_.phases.size() <= static_cast<std::size_t>(index)) result_.phases.resize(index + 1);
+    result_.phases[index] = what + ", " + std::to_string(budget) + " evaluations budgeted" + how;
+    phase_ = index;
+    phase_budget_ = budget;
+    phase_spent_ = 0;
+    phase_hits_ = 0;
+    last_key_.clear();
 
+    // NLopt counts the calls answered from the cache too: its own limit only guards against a
+    // phase that keeps asking for known points; the phase's budget ends it (forced stop)
+    const int call_limit = 4 * budget + 50;
     const NloptHandle main(nlopt_create(auglag ? NLOPT_AUGLAG : alg.id, n));
     const std::vector<double> lo(n, 0.0), hi(n, 1.0);
     nlopt_set_lower_bounds(main.get(), lo.data());
@@ -104,7 +165,7 @@ class Search {
       nlopt_add_inequality_mconstraint(
           main.get(), static_cast<unsigned>(problem_.constraint_count), &Search::Constraints, this, tol.data());
     }
-    nlopt_set_maxeval(main.get(), budget);
+    nlopt_set_maxeval(main.get(), call_limit);
     if (local) {
       nlopt_set_initial_step1(main.get(), options_.local_initial_step);
       nlopt_set_xtol_rel(main.get(), options_.local_xtol);
@@ -115,26 +176,95 @@ class Search {
       nlopt_set_xtol_rel(sub.get(), options_.local_xtol);
       nlopt_set_lower_bounds(sub.get(), lo.data());
       nlopt_set_upper_bounds(sub.get(), hi.data());
-      nlopt_set_maxeval(sub.get(), budget);
+      nlopt_set_maxeval(sub.get(), call_limit);
       nlopt_set_local_optimizer(main.get(), sub.get());  // copies sub
     }
     current_ = main.get();
     double f = 0;
-    const nlopt_result code = nlopt_optimize(main.get(), x->data(), &f);
+    Phase out;
+    out.code = nlopt_optimize(main.get(), x->data(), &f);
     current_ = nullptr;
     // an exception thrown in a callback stopped the search: it continues here, not through NLopt's C frames
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    out.spent = phase_spent_ >= budget;
     // what the phase spent, and how it ended
-    result_.phases[static_cast<std::size_t>(phase_)] = what + ": " + std::to_string(result_.evaluations - before) +
-                                                       " of " + std::to_string(budget) + " evaluations" + how +
-                                                       "; NLopt " + nlopt_result_to_string(code);
-    return code;
+    const std::string ended = out.spent ? "budget spent" : std::string("NLopt ") + nlopt_result_to_string(out.code);
+    const std::string hits = phase_hits_ > 0 ? "; " + std::to_string(phase_hits_) + " repeated points answered" : "";
+    result_.phases[index] = what + ": " + std::to_string(phase_spent_) + " of " + std::to_string(budget) +
+                            " evaluations" + how + hits + "; " + ended;
+    result_.cache_hits += phase_hits_;
+    return out;
+  }
+
+  // start s, independent of every other: its own cache (what is known before the search and its
+  // own evaluations), seed, point and budget
+  StartResult RunStart(int s, const AlgorithmInfo& alg, bool local, int budget, std::vector<double> x) {
+    StartResult out;
+    if (stopped_) {
+      out.phase = std::string(local ? "local " : "global ") + alg.name + ": not run (the search was stopped)";
+      out.stopped = true;
+      out.stop_reason = stop_reason_;
+      if (result_.phases.size() <= static_cast<std::size_t>(s)) result_.phases.resize(s + 1);
+      result_.phases[s] = out.phase;
+      return out;
+    }
+    cache_ = known_;
+    const std::size_t first = result_.history.size();
+    const int hits_before = result_.cache_hits;
+    nlopt_srand(static_cast<unsigned long>(options_.seed) * 7919ULL + static_cast<unsigned long>(s));  // CRS2, ISRES, ESCH
+    const Phase p = RunPhase(s, alg, budget, local, &x);
+    out.phase = result_.phases[s];
+    out.records.assign(result_.history.begin() + static_cast<std::ptrdiff_t>(first), result_.history.end());
+    out.cache_hits = result_.cache_hits - hits_before;
+    out.stopped = stopped_;
+    out.stop_reason = stop_reason_;
+    out.code = static_cast<int>(p.code);
+    return out;
+  }
+
+  // the whole search from its starts' results, in start order (as if they had run one after the other)
+  void Merge(const std::vector<StartResult>& starts) {
+    OptimizeResult r;
+    r.phases.resize(starts.size());
+    for (std::size_t s = 0; s < starts.size(); ++s) {
+      const StartResult& st = starts[s];
+      r.phases[s] = st.phase;
+      r.cache_hits += st.cache_hits;
+      r.start_groups = std::max(r.start_groups, st.group + 1);
+      for (EvaluationRecord rec : st.records) {
+        rec.index = r.evaluations++;
+        rec.phase = static_cast<int>(s);
+        r.replayed += rec.replayed ? 1 : 0;
+        Consider(rec, &r);
+        r.history.push_back(std::move(rec));
+      }
+      if (st.stopped && !stopped_) {
+        stopped_ = true;
+        stop_reason_ = st.stop_reason;
+      }
+    }
+    result_ = std::move(r);
+  }
+
+  // the polish answers every point evaluated so far
+  void KnowAll() {
+    cache_ = known_;
+    for (const EvaluationRecord& r : result_.history) cache_.emplace(Key(r.x), r.value);
   }
 
   bool BudgetLeft() const { return result_.evaluations < options_.max_evaluations && !stopped_; }
   const std::string& stop_reason() const { return stop_reason_; }
 
  private:
+  void Consider(const EvaluationRecord& rec, OptimizeResult* r) const {
+    if (r->best_index < 0 || Better(rec.value, r->best, options_.constraint_tolerance)) {
+      r->best = rec.value;
+      r->best_x = rec.x;
+      r->best_index = rec.index;
+      r->feasible = rec.value.Violation() <= options_.constraint_tolerance;
+    }
+  }
+
   // NLopt's C callbacks: nothing is thrown through them; an exception is kept and the search stopped
   static double Objective(unsigned n, const double* x, double* grad, void* data) noexcept {
     (void)grad;  // derivative-free algorithms only
@@ -161,50 +291,52 @@ class Search {
     }
   }
 
-  // the value at x: NLopt asks for the objective and the constraints of one point separately, so
-  // the last point is kept; nullptr once the budget is spent (the search is then stopped)
+  // the value at x: from the cache when the phase knows the point (NLopt also asks for the
+  // objective and the constraints of one point separately), from the replay record when the
+  // interrupted run evaluated it, else evaluated; nullptr once the phase's budget is spent
   const PointValue* Value(unsigned n, const double* x) {
-    std::vector<double> xv(x, x + n);
-    if (!result_.history.empty() && SameBits(result_.history.back().x, xv)) return &result_.history.back().value;
-    if (!Admit()) {
+    std::string key = Key(n, x);
+    if (const auto it = cache_.find(key); it != cache_.end()) {
+      if (key != last_key_) ++phase_hits_;
+      last_key_ = std::move(key);
+      return &it->second;
+    }
+    if (phase_spent_ >= phase_budget_ || result_.evaluations >= options_.max_evaluations) {
       nlopt_force_stop(current_);
       return nullptr;
     }
     EvaluationRecord rec;
     rec.index = result_.evaluations;
     rec.phase = phase_;
-    rec.x = std::move(xv);
-    const std::vector<EvaluationRecord>* replay = hooks_.replay;
-    if (replay && replaying_ && rec.index < static_cast<int>(replay->size()) &&
-        SameBits((*replay)[rec.index].x, rec.x)) {
-      rec.value = (*replay)[rec.index].value;
+    rec.x.assign(x, x + n);
+    if (const auto it = replay_.find(key); it != replay_.end()) {
+      rec.value = it->second;
+      rec.replayed = true;
       ++result_.replayed;
     } else {
-      if (replay && replaying_ && rec.index < static_cast<int>(replay->size())) result_.replay_mismatch_at = rec.index;
-      replaying_ = false;
+      if (!Admit()) {
+        nlopt_force_stop(current_);
+        return nullptr;
+      }
       rec.value = problem_.evaluate(rec.x);
       if (static_cast<int>(rec.value.constraints.size()) != problem_.constraint_count) {
         throw std::logic_error("evaluate returned the wrong number of constraints");
       }
     }
     ++result_.evaluations;
-    if (result_.best_index < 0 || Better(rec.value, result_.best, options_.constraint_tolerance)) {
-      result_.best = rec.value;
-      result_.best_x = rec.x;
-      result_.best_index = rec.index;
-      result_.feasible = rec.value.Violation() <= options_.constraint_tolerance;
-    }
+    ++phase_spent_;
+    Consider(rec, &result_);
+    const PointValue* v = &cache_.emplace(key, rec.value).first->second;
+    last_key_ = std::move(key);
     result_.history.push_back(std::move(rec));
     if (hooks_.on_evaluation) hooks_.on_evaluation(result_.history.back(), result_);
-    return &result_.history.back().value;
+    if (phase_spent_ >= phase_budget_) nlopt_force_stop(current_);  // this value is the phase's last
+    return v;
   }
 
   // may another evaluation run? records why not
   bool Admit() {
     if (stopped_) return false;
-    if (result_.evaluations >= options_.max_evaluations) return false;  // phase budgets end phases
-    const bool replaying = hooks_.replay && replaying_ && result_.evaluations < static_cast<int>(hooks_.replay->size());
-    if (replaying) return true;
     const bool signal = hooks_.stop_requested && hooks_.stop_requested();
     const double elapsed =
         hooks_.elapsed_before_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
@@ -226,13 +358,35 @@ class Search {
   const SearchHooks& hooks_;
   const std::chrono::steady_clock::time_point t0_;
   OptimizeResult result_;
+  std::unordered_map<std::string, PointValue> known_;   // before the search
+  std::unordered_map<std::string, PointValue> replay_;  // the interrupted run's evaluations
+  std::unordered_map<std::string, PointValue> cache_;   // what the running phase knows
+  std::string last_key_;
   nlopt_opt current_{nullptr};
   std::exception_ptr error_;  // thrown by an evaluation or a hook, rethrown after nlopt_optimize
   int phase_{0};
-  bool replaying_{true};
+  int phase_budget_{0};
+  int phase_spent_{0};
+  int phase_hits_{0};
   bool stopped_{false};
   std::string stop_reason_;
 };
+
+// the best `count` distinct points of a history, best first
+std::vector<std::vector<double>> BestPoints(const OptimizeResult& r, int count, double tolerance) {
+  std::vector<const EvaluationRecord*> order;
+  for (const EvaluationRecord& e : r.history) order.push_back(&e);
+  std::stable_sort(order.begin(), order.end(), [tolerance](const EvaluationRecord* a, const EvaluationRecord* b) {
+    return Better(a->value, b->value, tolerance);
+  });
+  std::vector<std::vector<double>> out;
+  std::unordered_map<std::string, bool> seen;
+  for (const EvaluationRecord* e : order) {
+    if (static_cast<int>(out.size()) >= count) break;
+    if (seen.emplace(Key(e->x), true).second) out.push_back(e->x);
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -279,6 +433,9 @@ void SearchOptions::Validate() const {
         "", "/local", "\"" + local + "\"", "unknown local algorithm; known: " + LocalAlgorithmNames() + ", or \"\"");
   }
   if (global.empty() && local.empty()) throw ConfigError("", "/global", "\"\"", "give a global or a local algorithm");
+  if (start_points != "random" && start_points != "lds") {
+    throw ConfigError("", "/start_points", "\"" + start_points + "\"", "must be \"random\" or \"lds\"");
+  }
 }
 
 OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions& o, const SearchHooks& hooks) {
@@ -293,44 +450,60 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
   if (!global && !local) throw std::invalid_argument("no algorithm: give a global or a local one");
   if (o.starts < 1 || o.max_evaluations < 1) throw std::invalid_argument("starts and max_evaluations must be >= 1");
 
-  Search search(problem, o, hooks);
-  std::mt19937_64 rng(o.seed);
-  nlopt_result last_code = NLOPT_SUCCESS;
-  bool ran = false;
-  // start s begins at the given point (s = 0) or at a seeded random point
-  auto start_point = [&](int s) {
-    std::vector<double> x(problem.start);
-    for (double& xi : x) xi = std::clamp(xi, 0.0, 1.0);
-    if (s > 0) {
-      for (double& xi : x) xi = Uniform01(&rng);
-    }
-    return x;
-  };
-  // global phases, one per start, each with an equal share of the global budget; without a global
-  // algorithm the starts are local ones (multi-start local search)
-  // (without a local polish the global phases get the whole budget)
-  const double share = local ? o.global_share : 1.0;
-  const int global_budget = global ? std::max(1, static_cast<int>(share * o.max_evaluations)) : 0;
-  for (int s = 0; s < o.starts && search.BudgetLeft(); ++s) {
-    std::vector<double> x = start_point(s);
-    const int done = search.result().evaluations;
-    int budget = 0;
-    if (global) {
-      budget = (global_budget * (s + 1)) / o.starts - done;
-    } else if (local) {
-      budget = (o.max_evaluations * (s + 1)) / o.starts - done;
-    }
-    if (budget < 1) continue;
-    nlopt_srand(o.seed * 7919ULL + static_cast<unsigned long>(s));  // NLopt's own RNG (CRS2, ISRES, ESCH)
-    last_code = search.RunPhase(global ? *global : *local, budget, !global, &x);
-    ran = true;
+  if (o.start_points != "random" && o.start_points != "lds") {
+    throw std::invalid_argument("start_points must be \"random\" or \"lds\"");
   }
-  // local polish from the best point so far, with what is left of the budget
-  if (global && local && search.BudgetLeft() && search.result().best_index >= 0) {
-    std::vector<double> x = search.result().best_x;
-    const int budget = o.max_evaluations - search.result().evaluations;
-    last_code = search.RunPhase(*local, budget, true, &x);
+  if (o.polish_from < 1) throw std::invalid_argument("polish_from must be >= 1");
+
+  Search search(problem, o, hooks);
+  // the starts: global phases, or local ones without a global algorithm (multi-start local
+  // search), each with a fixed share of its budget; without a local polish the global phases get
+  // the whole budget
+  const AlgorithmInfo& start_alg = global ? *global : *local;
+  const double share = local ? o.global_share : 1.0;
+  const int start_budget = global ? std::max(1, static_cast<int>(share * o.max_evaluations)) : o.max_evaluations;
+  const std::vector<std::vector<double>> points = StartPoints(problem, o);
+  const auto run_start = [&](int s) {
+    const int budget = (start_budget * (s + 1)) / o.starts - (start_budget * s) / o.starts;
+    if (budget < 1) {
+      StartResult none;
+      none.phase = std::string(global ? "global " : "local ") + start_alg.name + ": no budget";
+      return none;
+    }
+    return search.RunStart(s, start_alg, !global, budget, points[static_cast<std::size_t>(s)]);
+  };
+  std::vector<StartResult> starts;
+  if (hooks.run_starts) {
+    starts = hooks.run_starts(o.starts, run_start);
+  } else {
+    for (int s = 0; s < o.starts; ++s) starts.push_back(run_start(s));
+  }
+  search.Merge(starts);
+  bool ran = false, last_spent = false;
+  nlopt_result last_code = NLOPT_SUCCESS;
+  for (const StartResult& st : starts) {
+    if (st.records.empty() && st.code == 0) continue;
     ran = true;
+    last_code = static_cast<nlopt_result>(st.code);
+    last_spent = st.phase.find("budget spent") != std::string::npos;
+  }
+  // local polishes from the best distinct points so far, sharing what is left of the budget (what
+  // one leaves goes to the next); each answers every point evaluated before it
+  if (global && local && search.BudgetLeft() && search.result().best_index >= 0) {
+    std::vector<std::vector<double>> from = BestPoints(search.result(), o.polish_from, o.constraint_tolerance);
+    const std::size_t left = static_cast<std::size_t>(o.max_evaluations - search.result().evaluations);
+    if (from.size() > left) from.resize(left);  // at least one evaluation each
+    for (std::size_t j = 0; j < from.size() && search.BudgetLeft(); ++j) {
+      const int left = o.max_evaluations - search.result().evaluations;
+      const int budget = left / static_cast<int>(from.size() - j);
+      if (budget < 1) continue;
+      search.KnowAll();
+      std::vector<double> x = from[j];
+      const Search::Phase p = search.RunPhase(o.starts + static_cast<int>(j), *local, budget, true, &x);
+      last_code = p.code;
+      last_spent = p.spent;
+      ran = true;
+    }
   }
   OptimizeResult out = std::move(search.result());
   const std::string spent =
@@ -341,8 +514,8 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
     out.termination = "evaluation budget reached (" + spent + ")";
   } else if (!ran) {
     out.termination = "no phase ran (" + spent + ")";
-  } else if (last_code == NLOPT_MAXEVAL_REACHED) {
-    out.termination = "every phase spent its share of the budget (" + spent + ")";
+  } else if (last_spent || last_code == NLOPT_MAXEVAL_REACHED) {
+    out.termination = "the last phase spent its share of the budget (" + spent + ")";
   } else if (last_code == NLOPT_XTOL_REACHED || last_code == NLOPT_FTOL_REACHED || last_code == NLOPT_SUCCESS ||
              last_code == NLOPT_STOPVAL_REACHED) {
     out.termination = std::string("converged: the last phase met its tolerance (NLopt ") +

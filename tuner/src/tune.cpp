@@ -219,11 +219,18 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
   OptimizationProblem problem;
   problem.dimension = static_cast<int>(job.parameters.size());
   problem.constraint_count = job.ConstraintCount();
-  for (const TuneParameter& p : job.parameters) problem.start.push_back(p.ToUnit(p.start));
+  bool start_inside = true;  // the start's unit point maps back to the start gains exactly
+  for (const TuneParameter& p : job.parameters) {
+    problem.start.push_back(p.ToUnit(p.start));
+    start_inside = start_inside && p.ToValue(problem.start.back()) == p.start;
+  }
   problem.evaluate = [&objective](const std::vector<double>& x) { return objective(x); };
+  // the start gains were simulated above: the search knows their value without evaluating them again
+  std::vector<ScenarioRun> start_copy = start_runs;
+  if (start_inside) problem.known.emplace_back(problem.start, objective.Evaluate(&start_copy));
   SearchHooks hooks;
   hooks.on_evaluation = [&](const EvaluationRecord& rec, const OptimizeResult& best) {
-    const bool replayed = rec.index < best.replayed;
+    const bool replayed = rec.replayed;
     const int n = rec.index + 1;
     if (n % job.checkpoint_every == 0) {
       WriteCheckpoint(options.checkpoints,
@@ -238,6 +245,7 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
   hooks.replay = options.replay;
   hooks.elapsed_before_s = options.elapsed_before_s;
   hooks.agree = options.agree;
+  hooks.run_starts = options.run_starts;
   out.search = Optimize(problem, job.search, hooks);
   out.interrupted = out.search.termination.rfind("stopped on request", 0) == 0;
   // no evaluation at all (stopped before the first): the best values are the start's

@@ -1,18 +1,26 @@
 #pragma once
 /// @file optimizer.hpp
-/// Derivative-free minimisation on the unit cube with NLopt: a seeded global phase per start, then a
-/// local polish of the best point, under an evaluation and a wall-time budget, with inequality
-/// constraints handled natively (ISRES, COBYLA, ORIG_DIRECT) or by NLopt's augmented Lagrangian.
+/// Derivative-free minimisation on the unit cube with NLopt: independent seeded starts (a global
+/// phase each, or a local one without a global algorithm), then a local polish from the best
+/// points, under an evaluation and a wall-time budget, with inequality constraints handled
+/// natively (ISRES, COBYLA, ORIG_DIRECT) or by NLopt's augmented Lagrangian.
+///
+/// The starts are independent: start s has a fixed share of the budget, its own seed and start
+/// point, and sees only its own evaluations, so the starts can run in any order or at once (on
+/// groups of MPI ranks) and give the same result. Nothing is evaluated twice: a start answers a
+/// point it has evaluated from its record, and the polish any point evaluated before it; only
+/// real evaluations count against the budget.
 ///
 /// The optimizer knows nothing of AUVs: the tuner maps the unit cube to gains (tune_job.hpp) and
 /// supplies the evaluation. Every evaluation is recorded, so a run can be checkpointed and
-/// resumed by replay: the recorded values are fed back to the same seeded algorithm, which then
-/// retraces its path exactly and continues where it stopped.
+/// resumed by replay: the recorded values answer the same seeded algorithms, which then retrace
+/// their paths exactly and continue where they stopped.
 
 #include <cstdint>
 #include <functional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "auv/fields.hpp"
@@ -34,13 +42,18 @@ struct OptimizationProblem {
   std::vector<double> start;  // in [0, 1]^dimension: the first start's initial point
   /// Must return a finite objective and `constraint_count` finite constraints.
   std::function<PointValue(const std::vector<double>& unit_x)> evaluate;
+  /// Points whose value is known before the search (e.g. the start, simulated to fix the
+  /// normalizers): answered without an evaluation, by every phase.
+  std::vector<std::pair<std::vector<double>, PointValue>> known;
 };
 
 /// How to search. Algorithm names are NLopt's without the prefix ("GN_CRS2_LM", "LN_BOBYQA").
 struct SearchOptions {
   std::string global{"GN_CRS2_LM"};  // "" : no global phase
   std::string local{"LN_BOBYQA"};    // "" : no local polish
-  int starts{1};                     // seeded global phases (start 0 from `start`, the rest random)
+  int starts{1};                     // independent seeded starts (start 0 from `start`, the rest spread)
+  std::string start_points{"random"};  // the other starts' points: "random" or "lds" (shifted Halton)
+  int polish_from{1};                  // local polishes, from the best this many distinct points
   int max_evaluations{200};          // whole budget, all phases
   double global_share{0.6};          // fraction of the budget given to the global phases
   double max_wall_time_s{600};       // s, whole budget (checked before every evaluation)
@@ -58,7 +71,17 @@ struct SearchOptions {
   void VisitFields(FieldVisitor& v) {
     v.Text("global", &global, "global algorithm (NLopt name without NLOPT_), or \"\" for none");
     v.Text("local", &local, "local algorithm polishing the best point, or \"\" for none");
-    v.Field("starts", &starts, Closed(1, kMaxStarts), "-", "seeded global phases (a limit of 1000)");
+    v.Field("starts", &starts, Closed(1, kMaxStarts), "-", "independent seeded starts (a limit of 1000)");
+    v.Text("start_points",
+           &start_points,
+           "points of the starts after the first: \"random\" (uniform) or \"lds\" (a Halton sequence, randomly "
+           "shifted by the seed: better spread)");
+    v.Field("polish_from",
+            &polish_from,
+            Closed(1, kMaxStarts),
+            "-",
+            "local polishes after the starts, one from each of the best this many distinct points, sharing the "
+            "local budget");
     v.Field("max_evaluations",
             &max_evaluations,
             Closed(1, kMaxEvaluations),
@@ -80,9 +103,10 @@ struct SearchOptions {
 /// One evaluation, in call order.
 struct EvaluationRecord {
   int index{0};           // 0-based evaluation number
-  int phase{0};           // index into OptimizeResult::phases
+  int phase{0};           // index into OptimizeResult::phases (starts first, in start order)
   std::vector<double> x;  // unit-cube point
   PointValue value;
+  bool replayed{false};   // answered from the replay record (not evaluated in this run)
 };
 
 struct OptimizeResult {
@@ -90,13 +114,30 @@ struct OptimizeResult {
   PointValue best;
   int best_index{-1};    // evaluation that produced best_x
   bool feasible{false};  // best satisfies every constraint
-  int evaluations{0};
+  int evaluations{0};               // spent: evaluated or replayed (answers from the cache are not)
   int replayed{0};                  // evaluations answered from the replay record
-  int replay_mismatch_at{-1};       // first evaluation whose point differed from the record (-1: none)
+  int cache_hits{0};                // points asked for again, answered without an evaluation
+  int start_groups{1};              // groups of processes the starts ran on at once (StartResult::group)
   std::string termination;          // why the search ended
   std::vector<std::string> phases;  // what each phase ran, with its constraint handling
   std::vector<EvaluationRecord> history;
 };
+
+/// What one independent start produced: enough to rebuild the whole search from its starts.
+struct StartResult {
+  std::string phase;                      // what the start ran, and how it ended
+  std::vector<EvaluationRecord> records;  // its evaluations in call order (phase = the start's index)
+  int cache_hits{0};
+  bool stopped{false};                    // stopped on request or by the wall-time budget
+  std::string stop_reason;
+  int code{0};   // NLopt's result code (0: not run)
+  int group{0};  // the group of processes that ran it (set by a distributed StartRunner)
+};
+
+/// Runs the starts: returns run(s) for s in [0, count), in start order. A distributed runner (MPI)
+/// runs a share of them on each group of processes and gathers the results on every process.
+using StartRunner =
+    std::function<std::vector<StartResult>(int count, const std::function<StartResult(int)>& run)>;
 
 /// Hooks into a running search; all may be empty.
 struct SearchHooks {
@@ -104,13 +145,16 @@ struct SearchHooks {
   std::function<void(const EvaluationRecord&, const OptimizeResult&)> on_evaluation;
   /// Polled before each evaluation; true stops the search (e.g. SIGINT).
   std::function<bool()> stop_requested;
-  /// Evaluations of an earlier, interrupted run of the same problem and options; they are replayed.
+  /// Evaluations of an earlier, interrupted run of the same problem and options: a point found in
+  /// it is answered from it (and counted as an evaluation, as it was in that run).
   const std::vector<EvaluationRecord>* replay{nullptr};
   double elapsed_before_s{0};  // s, wall time already spent (resume), counted against the budget
   /// A search replicated on several processes (MPI ranks): combines this process's decision to
   /// stop (signal, wall time) with every other's, true when any stops, so that all stop at the
   /// same evaluation. Called once before each evaluation that is not replayed; empty: one process.
   std::function<bool(bool)> agree;
+  /// Runs the independent starts (see StartRunner); empty: one after the other in this process.
+  StartRunner run_starts;
 };
 
 /// True for the names Optimize accepts as global / local algorithms.

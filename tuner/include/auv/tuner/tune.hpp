@@ -107,6 +107,8 @@ struct TuneOptions {
   /// agree to stop (SearchHooks::agree). Empty: this process alone.
   ScenarioRunner runner;
   std::function<bool(bool)> agree;
+  /// Runs the search's independent starts (SearchHooks::run_starts), e.g. on groups of MPI ranks.
+  StartRunner run_starts;
 };
 
 struct TuneResult {
