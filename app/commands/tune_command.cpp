@@ -104,6 +104,13 @@ int Tune(const TuneArgs& a) {
   opt.run_starts = ClusterStartRunner();
   if (!cluster.root()) opt.checkpoints = CheckpointPolicy{};
   if (cluster.root()) fs::create_directory(a.out);  // everything read and checked: the outputs may go
+  const long workers = static_cast<long>(job.training.size()) * job.search.starts;
+  if (cluster.root() && cluster.size > workers) {
+    std::fprintf(stderr,
+                 "auvtune: warning: %d ranks for %ld scenarios x starts: some ranks stay idle\n",
+                 cluster.size,
+                 workers);
+  }
 
   g_stop = false;
   std::signal(SIGINT, OnSignal);

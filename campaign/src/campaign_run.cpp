@@ -6,6 +6,8 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "auv/config_io.hpp"
 #include "auv/io/hash.hpp"
@@ -24,9 +26,20 @@ Row Indices(const Campaign& c, long run) {
   return r;
 }
 
+// fault injection for the tests of failure handling: AUVTUNE_FAULT_RUN=N makes run N fail as a
+// bad scenario would, on whichever rank or thread reaches it (-1: none)
+long FaultRun() {
+  static const long run = [] {
+    const char* v = std::getenv("AUVTUNE_FAULT_RUN");
+    return v ? std::strtol(v, nullptr, 10) : -1L;
+  }();
+  return run;
+}
+
 }  // namespace
 
 Row RunOne(const Campaign& c, long run) {
+  if (run == FaultRun()) throw std::runtime_error("run " + std::to_string(run) + " failed (AUVTUNE_FAULT_RUN)");
   Row r = Indices(c, run);
   const Entry& e = c.entries[static_cast<std::size_t>(r.entry)];
   const Scenario& sc = c.scenarios[static_cast<std::size_t>(r.scenario)].scenario;

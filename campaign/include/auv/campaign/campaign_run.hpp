@@ -22,7 +22,9 @@ struct Row {
   Metrics metrics;
 };
 
-/// Simulates run `run` of the campaign (deterministic: it depends on nothing else).
+/// Simulates run `run` of the campaign (deterministic: it depends on nothing else). Throws when
+/// the run cannot be made (for the tests of failure handling, also when the environment variable
+/// AUVTUNE_FAULT_RUN names it).
 Row RunOne(const Campaign& c, long run);
 
 /// Hands rows on in run order: a row that finishes ahead of an earlier one waits here. Not
