@@ -252,6 +252,7 @@ void PackStart(int s, const tuner::StartResult& r, std::string* out) {
     AppendDoubles(out, e.x);
     AppendValue<double>(out, e.value.objective);
     AppendDoubles(out, e.value.constraints);
+    AppendValue<std::int32_t>(out, e.value.failed);
   }
 }
 tuner::StartResult TakeStart(const char** p) {
@@ -268,6 +269,7 @@ tuner::StartResult TakeStart(const char** p) {
     e.x = TakeDoubles(p);
     e.value.objective = Take<double>(p);
     e.value.constraints = TakeDoubles(p);
+    e.value.failed = Take<std::int32_t>(p);
   }
   return r;
 }

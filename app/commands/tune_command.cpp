@@ -36,6 +36,7 @@ struct TuneArgs {
   int stop_after{-1};
   bool progress{false};
   bool quiet{false};
+  bool score{false};
 };
 
 std::string Duration(double s) {
@@ -74,6 +75,45 @@ void CheckOutFolder(const std::string& out) {
   if (!parent.empty() && !fs::is_directory(parent)) {
     throw ConfigError("", "--out", out, "the folder " + parent.string() + " does not exist");
   }
+}
+
+// `tune JOB --score`: the job's objective and constraints at parameter values read from stdin, one
+// JSON array per line, exactly as the search scores its points (normalizers and relative
+// constraints from the start gains); one JSON object per line on stdout. For external optimizers.
+int Score(const TuneArgs& a) {
+  const TuneJob job = LoadTuneJob(a.job);
+  const std::vector<ScenarioRun> start_runs = RunGains(job, *job.start_gains, job.training, a.jobs);
+  const TuneObjective objective(job, a.jobs, start_runs);
+  std::string line;
+  for (long n = 1; std::getline(std::cin, line); ++n) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = "stdin line " + std::to_string(n);
+    const io::Json doc = io::ParseJson(line, where);
+    const io::JsonView v = doc.view();
+    if (!v.is_array() || v.size() != job.parameters.size()) {
+      throw ConfigError(where, "", v.Shown(), "must be an array of " + std::to_string(job.parameters.size()) +
+                                                  " parameter values, in the job's order");
+    }
+    std::vector<double> values;
+    for (std::size_t i = 0; i < job.parameters.size(); ++i) {
+      const TuneParameter& p = job.parameters[i];
+      const double x = v[i].is_number() ? v[i].number() : NAN;
+      if (!(x >= p.lower && x <= p.upper)) {
+        throw ConfigError(where, "/" + std::to_string(i), v[i].Shown(),
+                          p.name + " must be a number in [" + FormatNumber(p.lower) + ", " + FormatNumber(p.upper) + "]");
+      }
+      values.push_back(x);
+    }
+    const PointValue pv = objective.AtValues(values);
+    const bool feasible = pv.Violation() <= job.search.constraint_tolerance;
+    std::cout << io::Json::Object({{"objective", io::Json(pv.objective)},
+                                   {"constraints", io::Json(pv.constraints)},
+                                   {"feasible", io::Json(feasible)},
+                                   {"failed", io::Json(pv.failed)}})
+                     .Dump()
+              << std::endl;
+  }
+  return 0;
 }
 
 int Tune(const TuneArgs& a) {
@@ -186,14 +226,17 @@ Command AddTuneCommand(CLI::App& app) {
       .Option("--resume", &a->resume, "Continue from a checkpoint of the same job (replays its evaluations)")
       .Option("--checkpoint", &a->checkpoint, "Checkpoint file (default: OUT/JOB.checkpoint.json)")
       .Option("--stop-after", &a->stop_after,
-              "Stop as if interrupted after N new evaluations (writes the checkpoint; 0: before the first; -1: never)");
+              "Stop as if interrupted after N new evaluations (writes the checkpoint; 0: before the first; -1: never)")
+      .Flag("--score", &a->score,
+            "Search nothing: score parameter values read from stdin (a JSON array per line, the job's parameters in "
+            "order) exactly as the search does, one JSON line each on stdout (for external optimizers)");
   AddProgressFlags(&args, &a->progress, &a->quiet);
   return {args.app(), [a] {
             if (a->jobs < 0) throw ConfigError("", "--jobs", std::to_string(a->jobs), "must be an integer >= 0");
             if (a->stop_after < -1) {
               throw ConfigError("", "--stop-after", std::to_string(a->stop_after), "must be an integer >= 0");
             }
-            return Tune(*a);
+            return a->score ? Score(*a) : Tune(*a);
           }};
 }
 

@@ -151,6 +151,7 @@ Json ConvergenceJson(const TuneJob& job, const TuneResult& r) {
                             {"phase", Json(e.phase)},
                             {"objective", Json(e.value.objective)},
                             {"feasible", Json(feasible)},
+                            {"diverged", Json(e.value.failed > 0)},
                             {"best_objective", Json(best_so_far)}}));
   }
   return conv;

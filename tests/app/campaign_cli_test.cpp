@@ -36,13 +36,6 @@ json Deterministic(json j) {
   return j;
 }
 
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
-}
-
 TEST(CampaignCliTest, OneAndTwoThreadsGiveTheSameRowsAndSummary) {
   const std::string d1 = FreshDir("c1"), d2 = FreshDir("c2");
   const Result r1 = RunAuvtune("campaign " + kCampaign + " -q --jobs 1 --out " + d1);

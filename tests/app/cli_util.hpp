@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "test_dir.hpp"
 
@@ -56,6 +57,14 @@ inline std::string Slurp(const std::string& path) {
 // TMPDIR). OpenMPI unloads its plugins in MPI_Finalize and leaves allocations behind that
 // LeakSanitizer can neither attribute nor suppress: under the sanitizer build, leaks are checked in
 // every run without mpirun and not in the ranks (the other checks stay on).
+// the lines of a text
+inline std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
 inline std::string MpirunPrefix(const std::string& mpiexec) {
   const std::string session = auv::test::TestPath("ompi_session");
   std::filesystem::create_directories(session);

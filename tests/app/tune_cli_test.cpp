@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -213,6 +214,37 @@ TEST(CompareCliTest, SuiteCanListOneControllerTwiceUnderDifferentLabels) {
   const Result dup = RunAuvtune("compare " + Write("labels_dup.json", suite.dump()) + " -q --out " + out);
   EXPECT_EQ(dup.code, 2) << dup.out;
   EXPECT_NE(dup.out.find("/controllers/1/name"), std::string::npos) << dup.out;
+}
+
+// `tune --score` is the search's own objective: the tuned values score to the report's best, to
+// the bit, and the start values to the start's objective (the normalized terms at 1 each)
+TEST(TuneCliTest, ScoreGivesTheSearchsOwnObjectiveAtParameterValues) {
+  const std::string d = FreshDir("score");
+  ASSERT_EQ(RunAuvtune("tune " + kJob + " -q --jobs 1 --out " + d).code, 0);
+  const json rep = json::parse(Slurp(d + "/short_job.report.json"));
+  json best = json::array(), start = json::array();
+  for (const json& p : rep["parameters"]) {
+    best.push_back(rep["best_parameters"][p["name"].get<std::string>()]);
+    start.push_back(p["start"]);
+  }
+  const std::string in = d + "/points.txt";
+  { std::ofstream(in) << best.dump() << "\n\n" << start.dump() << "\n"; }
+  const Result r = RunShell(std::string(AUVTUNE_EXE) + " tune " + kJob + " --score --jobs 1 < " + in + " 2>&1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::vector<std::string> lines = Lines(r.out);
+  ASSERT_EQ(lines.size(), 2u) << r.out;  // the blank line is skipped
+  const json at_best = json::parse(lines[0]), at_start = json::parse(lines[1]);
+  const int best_index = rep["search"]["best_evaluation"];
+  EXPECT_EQ(at_best["objective"].get<double>(), rep["convergence"][best_index]["objective"].get<double>());
+  EXPECT_EQ(at_best["feasible"], rep["convergence"][best_index]["feasible"]);
+  EXPECT_NEAR(at_start["objective"].get<double>(), 2.0, 1e-12);  // E_2 and e_b, each normalized by its start value
+  EXPECT_EQ(at_start["failed"], 0);
+
+  // a value outside its bounds: exit 2, naming the line, the index and the rule
+  { std::ofstream(in) << "[9, 0.1, 1]\n"; }
+  const Result bad = RunShell(std::string(AUVTUNE_EXE) + " tune " + kJob + " --score < " + in + " 2>&1");
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("stdin line 1: /0: k1[0] must be a number in [0.2, 5] (got 9)"), std::string::npos) << bad.out;
 }
 
 }  // namespace

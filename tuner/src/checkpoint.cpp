@@ -28,7 +28,7 @@ std::string CheckpointJson(const TuneJob& job, const OptimizeResult& partial, do
   c.job_hash = io::Fnv1aHex(job.text);
   c.elapsed_s = elapsed_s;
   for (const EvaluationRecord& e : partial.history) {
-    c.evaluations.push_back({e.x, e.value.objective, e.value.constraints});
+    c.evaluations.push_back({e.x, e.value.objective, e.value.constraints, e.value.failed});
   }
   c.evaluations_checksum = Checksum(c.evaluations);
   c.best_evaluation = partial.best_index;
@@ -77,6 +77,7 @@ std::vector<EvaluationRecord> ParseCheckpoint(const std::string& text,
     r.x = e.x;
     r.value.objective = e.objective;
     r.value.constraints = e.constraints;
+    r.value.failed = e.failed;
     out.push_back(std::move(r));
   }
   return out;

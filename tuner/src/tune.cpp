@@ -137,6 +137,7 @@ PointValue TuneObjective::Evaluate(std::vector<ScenarioRun>* runs, const std::ve
   }
   PointValue v;
   v.objective = Aggregated(scores, job_.objective.aggregate, job_.objective.cvar_alpha);
+  v.failed = diverged;
   for (const ConstraintSpec& c : job_.constraints) {
     if (diverged > 0) {
       v.constraints.push_back(job_.objective.divergence_penalty);
@@ -164,8 +165,10 @@ PointValue TuneObjective::Evaluate(std::vector<ScenarioRun>* runs, const std::ve
   return v;
 }
 
-PointValue TuneObjective::operator()(const std::vector<double>& unit_x) const {
-  const std::unique_ptr<Gains> gains = job_.GainsWith(job_.Values(unit_x));
+PointValue TuneObjective::operator()(const std::vector<double>& unit_x) const { return AtValues(job_.Values(unit_x)); }
+
+PointValue TuneObjective::AtValues(const std::vector<double>& values) const {
+  const std::unique_ptr<Gains> gains = job_.GainsWith(values);
   last_runs_ = RunGains(job_, *gains, job_.training, threads_, runner_);
   return Evaluate(&last_runs_);
 }

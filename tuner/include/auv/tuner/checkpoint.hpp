@@ -22,6 +22,7 @@ struct CheckpointEvaluation {
   std::vector<double> x;  // unit-cube point
   double objective{0};
   std::vector<double> constraints;
+  int failed{0};
 
   void VisitFields(FieldVisitor& v) {
     v.Field(
@@ -29,6 +30,7 @@ struct CheckpointEvaluation {
     v.Field("objective", &objective, AnyFinite(), "-", "the objective there", Presence::kRequired);
     v.Field(
         "constraints", &constraints, AnyFinite(), "-", "the constraint values there (<= 0: met)", Presence::kRequired);
+    v.Field("failed", &failed, Closed(0, 1000000000), "-", "training runs there that diverged or could not start");
   }
 };
 

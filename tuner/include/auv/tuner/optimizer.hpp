@@ -31,6 +31,7 @@ namespace auv::tuner {
 struct PointValue {
   double objective{0};
   std::vector<double> constraints;  // feasible when every c_k <= tolerance
+  int failed{0};                    // runs behind the value that diverged or could not start (for reports)
   /// Sum of the positive parts of the constraints.
   double Violation() const;
 };

@@ -63,6 +63,8 @@ class TuneObjective {
                 const ScenarioRunner* runner = nullptr);
   /// Runs the training set at the gains of `unit_x`; the runs are kept until the next call.
   PointValue operator()(const std::vector<double>& unit_x) const;
+  /// The same at parameter values (in the parameters' units, inside their bounds).
+  PointValue AtValues(const std::vector<double>& values) const;
   const std::vector<ScenarioRun>& last_runs() const { return last_runs_; }
   /// Scores runs in place and returns the objective and constraints they give. Relative
   /// constraints compare run i with run i of `reference`: the start gains' runs on the same set
