@@ -473,6 +473,8 @@ void TuneCases(std::vector<BadInput>* out) {
       {"search_share", With(job, "/search/global_share", 0), "/search/global_share: must be finite and in (0, 1]"},
       {"search_starts", With(job, "/search/starts", 5000), "/search/starts: must be an integer in [1, 1000]"},
       {"search_unknown", With(job, "/search/max_evals", 10), "/search/max_evals: unknown field"},
+      {"search_start_points", With(job, "/search/start_points", "sobol"), "/search/start_points: must be \"random\" or \"lds\""},
+      {"search_abandon", With(job, "/search/abandon_after", -2), "/search/abandon_after: must be an integer in [-1, "},
       {"training_empty", With(job, "/training", json::object()), "/training: is an empty scenario set"},
       {"training_missing_file",
        With(job, "/training/scenarios/1", "nope.json"),

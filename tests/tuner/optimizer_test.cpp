@@ -71,6 +71,7 @@ TEST(OptimizerTest, GlobalThenLocalFindsTheKnownOptimumOfABowl) {
   SearchOptions o;
   o.global = "GN_CRS2_LM";
   o.local = "LN_BOBYQA";
+  o.starts = 1;
   o.max_evaluations = 400;
   o.local_xtol = 1e-10;
   const OptimizeResult r = Optimize(Problem(bowl), o, {});
@@ -284,6 +285,77 @@ TEST(OptimizerTest, LowDiscrepancyStartsAreSpreadOverTheCube) {
     ++quarter[static_cast<int>(x * 4)];
   }
   for (int q : quarter) EXPECT_GE(q, 3);  // 15 spread points (start 0 is the given one): 3 or 4 each
+}
+
+// a synthetic tuning landscape with a known optimum: 8 parameters, a weighted bowl whose centre
+// breaks a linear constraint (so the optimum lies on it, as a gain search meets its effort
+// limit), and a "diverging" slab x0 < slab where every point fails with the divergence penalty
+struct SyntheticTuning {
+  static constexpr int kN = 8;
+  double w[kN] = {1, 3, 0.5, 2, 1, 4, 0.8, 1.5};
+  double c[kN] = {0.62, 0.35, 0.71, 0.48, 0.55, 0.3, 0.66, 0.44};
+  double a[kN] = {1, 1, 0.5, 1, 0.8, 1.2, 0.6, 1};
+  double b{3.0};
+  double slab{0.15};
+  std::vector<double> Optimum() const {  // x* = c - lambda W^-1 a on the active constraint a . x = b
+    double ac = 0, awa = 0;
+    for (int i = 0; i < kN; ++i) {
+      ac += a[i] * c[i];
+      awa += a[i] * a[i] / w[i];
+    }
+    const double lambda = (ac - b) / awa;
+    std::vector<double> x(kN);
+    for (int i = 0; i < kN; ++i) x[i] = c[i] - lambda * a[i] / w[i];
+    return x;
+  }
+  double F(const std::vector<double>& x) const {
+    double f = 0;
+    for (int i = 0; i < kN; ++i) f += w[i] * (x[i] - c[i]) * (x[i] - c[i]);
+    return f;
+  }
+  PointValue operator()(const std::vector<double>& x) const {
+    if (x[0] < slab) return {1000.0, {1000.0}, 1};
+    double g = -b;
+    for (int i = 0; i < kN; ++i) g += a[i] * x[i];
+    return {F(x), {g / b}};
+  }
+  OptimizationProblem Problem() const {
+    OptimizationProblem p;
+    p.dimension = kN;
+    p.constraint_count = 1;
+    p.start = std::vector<double>(kN, 0.5);  // infeasible: a . x = 3.55 > 3
+    p.evaluate = [this](const std::vector<double>& x) { return (*this)(x); };
+    return p;
+  }
+};
+
+// the default search, at the budget of a shipped job, lands within 1 % of the optimal objective
+// (and within 0.03 of the optimum in the unit cube) for every seed; with the diverging slab
+// moved up to 0.016 from the optimum, starts inside it are abandoned (feasibility first) and the
+// optimum is still found: the rule gives up starts, never the region next to them
+TEST(OptimizerTest, TheDefaultSearchFindsTheKnownOptimumOfASyntheticTuningBesideADivergingRegion) {
+  for (const double slab : {0.15, 0.505}) {
+    SyntheticTuning t;
+    t.slab = slab;
+    const std::vector<double> opt = t.Optimum();
+    ASSERT_GT(opt[0], slab);
+    for (const double xi : opt) ASSERT_TRUE(xi > 0 && xi < 1);
+    SearchOptions o;  // the default search
+    o.max_evaluations = 300;
+    int abandoned = 0;
+    for (int seed : {1, 2, 3, 4, 5}) {
+      o.seed = seed;
+      const OptimizeResult r = Optimize(t.Problem(), o, {});
+      ASSERT_TRUE(r.feasible) << seed << ": " << r.termination;
+      EXPECT_LE(r.best.objective, 1.01 * t.F(opt)) << "slab " << slab << " seed " << seed;
+      double d = 0;
+      for (int i = 0; i < SyntheticTuning::kN; ++i) d = std::max(d, std::abs(r.best_x[i] - opt[i]));
+      EXPECT_LT(d, 0.03) << "slab " << slab << " seed " << seed;
+      EXPECT_LE(r.evaluations, 300);
+      for (const std::string& ph : r.phases) abandoned += ph.find("abandoned") != std::string::npos;
+    }
+    if (slab > 0.5) EXPECT_GT(abandoned, 0) << "no start began in the slab: the rule was not exercised";
+  }
 }
 
 TEST(OptimizerTest, AnExceptionInAnEvaluationEndsTheSearchThroughItsCallerNotThroughNlopt) {

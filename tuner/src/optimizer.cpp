@@ -150,6 +150,8 @@ class Search {
     phase_budget_ = budget;
     phase_spent_ = 0;
     phase_hits_ = 0;
+    phase_failed_ = 0;
+    abandoned_ = false;
     last_key_.clear();
 
     // NLopt counts the calls answered from the cache too: its own limit only guards against a
@@ -188,7 +190,10 @@ class Search {
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
     out.spent = phase_spent_ >= budget;
     // what the phase spent, and how it ended
-    const std::string ended = out.spent ? "budget spent" : std::string("NLopt ") + nlopt_result_to_string(out.code);
+    const std::string ended = out.spent       ? "budget spent"
+                              : abandoned_ ? "abandoned: its first " + std::to_string(phase_spent_) +
+                                                 " evaluations all failed"
+                                           : std::string("NLopt ") + nlopt_result_to_string(out.code);
     const std::string hits = phase_hits_ > 0 ? "; " + std::to_string(phase_hits_) + " repeated points answered" : "";
     result_.phases[index] = what + ": " + std::to_string(phase_spent_) + " of " + std::to_string(budget) +
                             " evaluations" + how + hits + "; " + ended;
@@ -212,7 +217,9 @@ class Search {
     const std::size_t first = result_.history.size();
     const int hits_before = result_.cache_hits;
     nlopt_srand(static_cast<unsigned long>(options_.seed) * 7919ULL + static_cast<unsigned long>(s));  // CRS2, ISRES, ESCH
+    abandon_after_ = options_.abandon_after >= 0 ? options_.abandon_after : problem_.dimension + 2;
     const Phase p = RunPhase(s, alg, budget, local, &x);
+    abandon_after_ = 0;
     out.phase = result_.phases[s];
     out.records.assign(result_.history.begin() + static_cast<std::ptrdiff_t>(first), result_.history.end());
     out.cache_hits = result_.cache_hits - hits_before;
@@ -330,7 +337,13 @@ class Search {
     last_key_ = std::move(key);
     result_.history.push_back(std::move(rec));
     if (hooks_.on_evaluation) hooks_.on_evaluation(result_.history.back(), result_);
+    phase_failed_ += result_.history.back().value.failed > 0 ? 1 : 0;
     if (phase_spent_ >= phase_budget_) nlopt_force_stop(current_);  // this value is the phase's last
+    // feasibility first: a start that has met only failing (diverging) points ends
+    if (abandon_after_ > 0 && phase_spent_ == abandon_after_ && phase_failed_ == phase_spent_) {
+      abandoned_ = true;
+      nlopt_force_stop(current_);
+    }
     return v;
   }
 
@@ -368,6 +381,9 @@ class Search {
   int phase_budget_{0};
   int phase_spent_{0};
   int phase_hits_{0};
+  int phase_failed_{0};
+  int abandon_after_{0};  // this phase's rule (starts only)
+  bool abandoned_{false};
   bool stopped_{false};
   std::string stop_reason_;
 };
@@ -488,8 +504,9 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
     last_spent = st.phase.find("budget spent") != std::string::npos;
   }
   // local polishes from the best distinct points so far, sharing what is left of the budget (what
-  // one leaves goes to the next); each answers every point evaluated before it
-  if (global && local && search.BudgetLeft() && search.result().best_index >= 0) {
+  // one leaves goes to the next); each answers every point evaluated before it. After local starts
+  // they spend what the starts left (converged early, or abandoned as diverging).
+  if (local && search.BudgetLeft() && search.result().best_index >= 0) {
     std::vector<std::vector<double>> from = BestPoints(search.result(), o.polish_from, o.constraint_tolerance);
     const std::size_t left = static_cast<std::size_t>(o.max_evaluations - search.result().evaluations);
     if (from.size() > left) from.resize(left);  // at least one evaluation each

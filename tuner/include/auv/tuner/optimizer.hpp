@@ -50,11 +50,15 @@ struct OptimizationProblem {
 
 /// How to search. Algorithm names are NLopt's without the prefix ("GN_CRS2_LM", "LN_BOBYQA").
 struct SearchOptions {
-  std::string global{"GN_CRS2_LM"};  // "" : no global phase
-  std::string local{"LN_BOBYQA"};    // "" : no local polish
-  int starts{1};                     // independent seeded starts (start 0 from `start`, the rest spread)
-  std::string start_points{"random"};  // the other starts' points: "random" or "lds" (shifted Halton)
+  // The default is what the tuner-efficiency benchmark measured best over the shipped jobs
+  // (scripts/tuner-efficiency.py, results/tuned/efficiency/): multi-start COBYLA from spread points,
+  // feasibility first, then a polish of the best point with what the starts left.
+  std::string global{""};              // "" : no global phase (the starts are local phases)
+  std::string local{"LN_COBYLA"};      // "" : no local phase
+  int starts{4};                       // independent seeded starts (start 0 from `start`, the rest spread)
+  std::string start_points{"lds"};     // the other starts' points: "random" or "lds" (shifted Halton)
   int polish_from{1};                  // local polishes, from the best this many distinct points
+  int abandon_after{-1};  // a start whose first this many evaluations all failed ends (0: never; -1: dimension + 2)
   int max_evaluations{200};          // whole budget, all phases
   double global_share{0.6};          // fraction of the budget given to the global phases
   double max_wall_time_s{600};       // s, whole budget (checked before every evaluation)
@@ -83,6 +87,13 @@ struct SearchOptions {
             "-",
             "local polishes after the starts, one from each of the best this many distinct points, sharing the "
             "local budget");
+    v.Field("abandon_after",
+            &abandon_after,
+            Closed(-1, kMaxEvaluations),
+            "-",
+            "feasibility first: a start whose first this many evaluations all failed (diverged) ends there, and "
+            "its budget goes to the polish (0: never; -1: the number of parameters + 2, one more than a local "
+            "algorithm's first simplex)");
     v.Field("max_evaluations",
             &max_evaluations,
             Closed(1, kMaxEvaluations),
