@@ -228,10 +228,11 @@ void AppendValue(std::string* out, T v) {
 }
 void AppendDoubles(std::string* out, const std::vector<double>& v) {
   AppendValue<std::uint64_t>(out, v.size());
-  Append(out, v.data(), v.size() * sizeof(double));
+  if (!v.empty()) Append(out, v.data(), v.size() * sizeof(double));
 }
 std::vector<double> TakeDoubles(const char** p) {
   std::vector<double> v(Take<std::uint64_t>(p));
+  if (v.empty()) return v;  // no copy from or to an empty vector's (null) data
   std::memcpy(v.data(), *p, v.size() * sizeof(double));
   *p += v.size() * sizeof(double);
   return v;

@@ -104,9 +104,10 @@ def feasible(entry_constraints, tol=1e-9):
     return sum(max(0.0, c) for c in entry_constraints) <= tol
 
 
-def summarise_curve(objectives, feasibles, failed):
-    """Best feasible objective so far after each evaluation (inf before the first feasible one)."""
-    best = math.inf
+def summarise_curve(objectives, feasibles, failed, known=math.inf):
+    """Best feasible objective so far after each evaluation (inf before the first feasible one;
+    `known`: a feasible value known before the first evaluation)."""
+    best = known
     curve = []
     for o, f in zip(objectives, feasibles):
         if f and o < best:
@@ -143,8 +144,12 @@ def run_nlopt(auvtune, ws, job_rel, search_name, seed, threads):
     with open(os.path.join(out, job["name"] + ".report.json")) as f:
         rep = json.load(f)
     conv = rep["convergence"]
+    # the start gains are known to the search before its first evaluation (simulated to fix the
+    # normalizers): the best so far begins there
+    start = rep["summary"]["start"]["training"]
     r = summarise_curve([c["objective"] for c in conv], [c["feasible"] for c in conv],
-                        [c.get("diverged", False) for c in conv])
+                        [c.get("diverged", False) for c in conv],
+                        start["objective"] if feasible(start["constraints"]) else math.inf)
     r["wall_s"] = wall
     r["search_wall_s"] = rep["wall_time_s"]
     r["repeated_points"] = rep["search"].get("repeated_points", 0)

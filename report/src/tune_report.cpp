@@ -197,7 +197,9 @@ std::string TuneSummaryMarkdown(const TuneJob& job, const TuneResult& r) {
   md << "- Search: ";
   for (std::size_t i = 0; i < r.search.phases.size(); ++i) md << (i ? "; " : "") << r.search.phases[i];
   md << ".\n- Seed " << job.search.seed << ", " << job.search.starts << " start(s); " << r.search.evaluations
-     << " evaluations (best at #" << r.search.best_index << "); termination: " << r.search.termination << ".\n";
+     << " evaluations ("
+     << (r.search.best_index >= 0 ? "best at #" + std::to_string(r.search.best_index) : std::string("none beat the start"))
+     << "); termination: " << r.search.termination << ".\n";
   md << "- Objective: " << AggregateName(job.objective.aggregate);
   if (job.objective.aggregate == Aggregate::kCvar) md << " (alpha " << job.objective.cvar_alpha << ")";
   md << " over " << job.training.size() << " training scenario(s) of ";

@@ -231,6 +231,26 @@ TEST(OptimizerTest, TheCacheNeverEvaluatesAPointTwiceAndTheBudgetCountsOnlyNewPo
   }
 }
 
+// a known point (the start gains) that no evaluation beats is the result, and the polish begins
+// there; it is never evaluated
+TEST(OptimizerTest, AKnownStartThatNothingBeatsIsTheResult) {
+  Bowl bowl;
+  OptimizationProblem p = Problem(bowl);
+  p.start = {bowl.p0.ToUnit(bowl.a_opt), bowl.p1.ToUnit(bowl.b_opt)};  // the optimum itself
+  const PointValue at_start = bowl(p.start);
+  p.known.emplace_back(p.start, at_start);
+  bowl.calls = 0;
+  SearchOptions o;
+  o.max_evaluations = 40;
+  const OptimizeResult r = Optimize(p, o, {});
+  EXPECT_EQ(r.best_index, -1);
+  EXPECT_EQ(r.best_x, p.start);
+  EXPECT_EQ(r.best.objective, at_start.objective);
+  EXPECT_TRUE(r.feasible);
+  for (const EvaluationRecord& e : r.history) EXPECT_NE(e.x, p.start);
+  EXPECT_EQ(bowl.calls, r.evaluations);
+}
+
 // the starts are independent: run in any order (as on groups of processes) they give the search
 // of one process, to the bit
 TEST(OptimizerTest, StartsRunInAnyOrderGiveTheSameSearch) {
@@ -354,7 +374,9 @@ TEST(OptimizerTest, TheDefaultSearchFindsTheKnownOptimumOfASyntheticTuningBeside
       EXPECT_LE(r.evaluations, 300);
       for (const std::string& ph : r.phases) abandoned += ph.find("abandoned") != std::string::npos;
     }
-    if (slab > 0.5) EXPECT_GT(abandoned, 0) << "no start began in the slab: the rule was not exercised";
+    if (slab > 0.5) {
+      EXPECT_GT(abandoned, 0) << "no start began in the slab: the rule was not exercised";
+    }
   }
 }
 

@@ -388,18 +388,22 @@ class Search {
   std::string stop_reason_;
 };
 
-// the best `count` distinct points of a history, best first
-std::vector<std::vector<double>> BestPoints(const OptimizeResult& r, int count, double tolerance) {
-  std::vector<const EvaluationRecord*> order;
-  for (const EvaluationRecord& e : r.history) order.push_back(&e);
-  std::stable_sort(order.begin(), order.end(), [tolerance](const EvaluationRecord* a, const EvaluationRecord* b) {
-    return Better(a->value, b->value, tolerance);
+// the best `count` distinct points of a history and of the points known before it, best first
+std::vector<std::vector<double>> BestPoints(const OptimizeResult& r,
+                                            const std::vector<std::pair<std::vector<double>, PointValue>>& known,
+                                            int count,
+                                            double tolerance) {
+  std::vector<std::pair<const std::vector<double>*, const PointValue*>> order;
+  for (const auto& [x, v] : known) order.emplace_back(&x, &v);
+  for (const EvaluationRecord& e : r.history) order.emplace_back(&e.x, &e.value);
+  std::stable_sort(order.begin(), order.end(), [tolerance](const auto& a, const auto& b) {
+    return Better(*a.second, *b.second, tolerance);
   });
   std::vector<std::vector<double>> out;
   std::unordered_map<std::string, bool> seen;
-  for (const EvaluationRecord* e : order) {
+  for (const auto& [x, v] : order) {
     if (static_cast<int>(out.size()) >= count) break;
-    if (seen.emplace(Key(e->x), true).second) out.push_back(e->x);
+    if (seen.emplace(Key(*x), true).second) out.push_back(*x);
   }
   return out;
 }
@@ -506,10 +510,11 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
   // local polishes from the best distinct points so far, sharing what is left of the budget (what
   // one leaves goes to the next); each answers every point evaluated before it. After local starts
   // they spend what the starts left (converged early, or abandoned as diverging).
-  if (local && search.BudgetLeft() && search.result().best_index >= 0) {
-    std::vector<std::vector<double>> from = BestPoints(search.result(), o.polish_from, o.constraint_tolerance);
-    const std::size_t left = static_cast<std::size_t>(o.max_evaluations - search.result().evaluations);
-    if (from.size() > left) from.resize(left);  // at least one evaluation each
+  if (local && search.BudgetLeft() && (search.result().best_index >= 0 || !problem.known.empty())) {
+    std::vector<std::vector<double>> from =
+        BestPoints(search.result(), problem.known, o.polish_from, o.constraint_tolerance);
+    const std::size_t unspent = static_cast<std::size_t>(o.max_evaluations - search.result().evaluations);
+    if (from.size() > unspent) from.resize(unspent);  // at least one evaluation each
     for (std::size_t j = 0; j < from.size() && search.BudgetLeft(); ++j) {
       const int left = o.max_evaluations - search.result().evaluations;
       const int budget = left / static_cast<int>(from.size() - j);
@@ -523,6 +528,16 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
     }
   }
   OptimizeResult out = std::move(search.result());
+  // a point known before the search that no evaluation beat is the result (best_index -1)
+  for (const auto& [x, v] : problem.known) {
+    if (out.best_index < 0 ? out.best_x.empty() || Better(v, out.best, o.constraint_tolerance)
+                           : Better(v, out.best, o.constraint_tolerance)) {
+      out.best = v;
+      out.best_x = x;
+      out.best_index = -1;
+      out.feasible = v.Violation() <= o.constraint_tolerance;
+    }
+  }
   const std::string spent =
       std::to_string(out.evaluations) + " of " + std::to_string(o.max_evaluations) + " evaluations";
   if (!search.stop_reason().empty()) {

@@ -124,7 +124,7 @@ struct EvaluationRecord {
 struct OptimizeResult {
   std::vector<double> best_x;  // unit cube
   PointValue best;
-  int best_index{-1};    // evaluation that produced best_x
+  int best_index{-1};    // evaluation that produced best_x (-1: a known point, or none)
   bool feasible{false};  // best satisfies every constraint
   int evaluations{0};               // spent: evaluated or replayed (answers from the cache are not)
   int replayed{0};                  // evaluations answered from the replay record
