@@ -50,9 +50,10 @@ struct OptimizationProblem {
 
 /// How to search. Algorithm names are NLopt's without the prefix ("GN_CRS2_LM", "LN_BOBYQA").
 struct SearchOptions {
-  // The default is what the tuner-efficiency benchmark measured best over the shipped jobs
-  // (scripts/tuner-efficiency.py, results/tuned/efficiency/): multi-start COBYLA from spread points,
-  // feasibility first, then a polish of the best point with what the starts left.
+  // The default is what the tuner-efficiency benchmark measured best on gappc_nominal
+  // (scripts/tuner-efficiency.py, results/tuned/efficiency/screen/): multi-start COBYLA from spread
+  // points, feasibility first, then a polish of the best point with what the starts left. On the
+  // DCARC, PPC and LOS-PID jobs Optuna's TPE still does better (results/tuned/efficiency/).
   std::string global{""};              // "" : no global phase (the starts are local phases)
   std::string local{"LN_COBYLA"};      // "" : no local phase
   int starts{4};                       // independent seeded starts (start 0 from `start`, the rest spread)
