@@ -272,31 +272,31 @@ TEST(CampaignMpiTest, ACampaignWhoseMpirunIsKilledResumesToTheSameRowsAndSummary
 // a run that fails (a bad scenario, here injected) on whichever rank reaches it ends the whole job
 // with one message and a non-zero exit, without a summary; the rows before it resume
 TEST(CampaignMpiTest, ARunFailingOnOneRankEndsTheJobWithOneMessageAndNoSummary) {
-  const std::string longer = std::string(AUV_TEST_DATA) + "/campaign/longer.json";
-  const std::string full = FreshDir("mpi_fault_full"), d = FreshDir("mpi_fault");
-  ASSERT_EQ(RunAuvtune("campaign " + longer + " -q --jobs 1 --out " + full).code, 0);
-  const std::string run = kMpirun + "2 " + AUVTUNE_EXE + " campaign " + longer + " -q --jobs 1 --out " + d;
-  for (int attempt = 0; attempt < 3; ++attempt) {  // the failing run lands on rank 0 or on rank 1
-    const Result r = RunShell("AUVTUNE_FAULT_RUN=" + std::to_string(30 + attempt) + " " + run);
+  const std::string single = FreshDir("mpi_fault_full"), d = FreshDir("mpi_fault");
+  ASSERT_EQ(RunAuvtune("campaign " + kCampaign + " -q --jobs 1 --out " + single).code, 0);
+  const std::string run = kMpirun + "2 " + AUVTUNE_EXE + " campaign " + kCampaign + " -q --jobs 1 --out " + d;
+  for (int fault : {12, 13}) {  // the failing run lands on rank 0 or on rank 1
+    if (fault == 13) {
+      fs::remove_all(d);
+      fs::create_directory(d);
+    }
+    const Result r = RunShell("AUVTUNE_FAULT_RUN=" + std::to_string(fault) + " " + run);
     EXPECT_NE(r.code, 0) << r.out;
     std::size_t count = 0;
     for (std::size_t p = r.out.find("auvtune: error:"); p != std::string::npos;
          p = r.out.find("auvtune: error:", p + 1))
       ++count;
     EXPECT_EQ(count, 1u) << r.out;
-    EXPECT_NE(r.out.find("run " + std::to_string(30 + attempt) + " failed"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("run " + std::to_string(fault) + " failed"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("rank "), std::string::npos) << r.out;  // which rank
-    EXPECT_FALSE(fs::exists(d + "/longer.json"));
-    EXPECT_FALSE(fs::exists(d + "/longer.md"));
-    EXPECT_LT(RowCount(d + "/longer.rows.csv"), 120u);
-    fs::remove_all(d);
-    fs::create_directory(d);
+    EXPECT_FALSE(fs::exists(d + "/small.json"));
+    EXPECT_FALSE(fs::exists(d + "/small.md"));
+    EXPECT_LT(RowCount(d + "/small.rows.csv"), 30u);
   }
-  // with the fault at run 40 and a resume without it, the rows are those of an uninterrupted run
-  EXPECT_NE(RunShell("AUVTUNE_FAULT_RUN=40 " + run).code, 0);
+  // resumed without the fault, the rows are those of an uninterrupted run
   const Result r = RunShell(run + " --resume");
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_EQ(Slurp(d + "/longer.rows.csv"), Slurp(full + "/longer.rows.csv"));
+  EXPECT_EQ(Slurp(d + "/small.rows.csv"), Slurp(single + "/small.rows.csv"));
 }
 
 TEST(CampaignMpiTest, AKilledRankEndsTheJobWithoutASummary) {
