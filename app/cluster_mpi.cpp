@@ -244,6 +244,7 @@ void PackStart(int s, const tuner::StartResult& r, std::string* out) {
   AppendText(out, r.phase);
   AppendValue<std::int32_t>(out, r.cache_hits);
   AppendValue<std::int32_t>(out, r.stopped);
+  AppendValue<std::int32_t>(out, r.spent);
   AppendText(out, r.stop_reason);
   AppendValue<std::int32_t>(out, r.code);
   AppendValue<std::int32_t>(out, r.group);
@@ -261,6 +262,7 @@ tuner::StartResult TakeStart(const char** p) {
   r.phase = TakeText(p);
   r.cache_hits = Take<std::int32_t>(p);
   r.stopped = Take<std::int32_t>(p) != 0;
+  r.spent = Take<std::int32_t>(p) != 0;
   r.stop_reason = TakeText(p);
   r.code = Take<std::int32_t>(p);
   r.group = Take<std::int32_t>(p);

@@ -254,12 +254,13 @@ TEST(OptimizerTest, AKnownStartThatNothingBeatsIsTheResult) {
 // the starts are independent: run in any order (as on groups of processes) they give the search
 // of one process, to the bit
 TEST(OptimizerTest, StartsRunInAnyOrderGiveTheSameSearch) {
-  for (const char* points : {"random", "lds"}) {
+  for (const std::string points : {"random", "lds", "lds+screen"}) {
     SearchOptions o;
     o.global = "GN_CRS2_LM";
     o.local = "LN_BOBYQA";
     o.starts = 4;
-    o.start_points = points;
+    o.start_points = points.substr(0, 3) == "lds" ? "lds" : "random";
+    o.screen = points == "lds+screen" ? 10 : 0;
     o.max_evaluations = 160;
     const Bowl b1, b2;
     const OptimizeResult in_order = Optimize(Problem(b1), o, {});
@@ -378,6 +379,63 @@ TEST(OptimizerTest, TheDefaultSearchFindsTheKnownOptimumOfASyntheticTuningBeside
       EXPECT_GT(abandoned, 0) << "no start began in the slab: the rule was not exercised";
     }
   }
+}
+
+// the screen evaluates its spread points first (phase 0, each once, out of the budget); the starts
+// after the first begin at its best points, which they know without evaluating them again
+TEST(OptimizerTest, TheScreenEvaluatesSpreadPointsFirstAndTheStartsBeginAtItsBest) {
+  SyntheticTuning t;
+  OptimizationProblem p = t.Problem();
+  std::map<std::vector<double>, int> seen;
+  p.evaluate = [&](const std::vector<double>& x) {
+    ++seen[x];
+    return t(x);
+  };
+  SearchOptions o;
+  o.starts = 3;
+  o.screen = 12;
+  o.max_evaluations = 200;
+  const OptimizeResult r = Optimize(p, o, {});
+  ASSERT_GE(r.history.size(), 12u);
+  EXPECT_EQ(r.phases[0], "screen: 12 of 12 spread points evaluated");
+  for (std::size_t i = 0; i < r.history.size(); ++i) EXPECT_EQ(r.history[i].phase == 0, i < 12) << i;
+  for (const auto& [x, n] : seen) EXPECT_EQ(n, 1) << "a point was evaluated " << n << " times";
+  EXPECT_EQ(r.evaluations, static_cast<int>(seen.size()));
+  EXPECT_LE(r.evaluations, o.max_evaluations);
+  // start 0 begins at the given start (not screened); starts 1 and 2 at screened points
+  EXPECT_EQ(r.phases[1].find("repeated points answered"), std::string::npos) << r.phases[1];
+  for (int s : {2, 3}) EXPECT_NE(r.phases[s].find("repeated points answered"), std::string::npos) << r.phases[s];
+  // the screen's points spread over the cube: no two closer than 0.05 (max norm)
+  for (std::size_t i = 0; i < 12; ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      double d = 0;
+      for (int k = 0; k < SyntheticTuning::kN; ++k) d = std::max(d, std::abs(r.history[i].x[k] - r.history[j].x[k]));
+      EXPECT_GT(d, 0.05) << i << " " << j;
+    }
+  }
+}
+
+// a local search that follows an active bound from outside spends most evaluations on infeasible
+// points; asked to keep a margin inside it, it steps on the feasible side, and the result is
+// judged on the bound itself (feasible, and no further inside than the margin and the tolerance)
+TEST(OptimizerTest, AConstraintMarginKeepsTheSearchOnTheFeasibleSideOfAnActiveBound) {
+  SyntheticTuning t;
+  t.slab = -1;  // nothing diverges
+  SearchOptions o;
+  o.starts = 1;
+  o.max_evaluations = 300;
+  int infeasible[2] = {0, 0};
+  for (int k : {0, 1}) {
+    o.constraint_margin = k == 0 ? 0.0 : 0.01;
+    OptimizationProblem p = t.Problem();
+    p.constraint_margins = {o.constraint_margin};
+    const OptimizeResult r = Optimize(p, o, {});
+    for (const EvaluationRecord& e : r.history) infeasible[k] += e.value.Violation() > 0 ? 1 : 0;
+    ASSERT_TRUE(r.feasible) << o.constraint_margin;
+    EXPECT_LE(r.best.constraints[0], 0.0);
+    EXPECT_GE(r.best.constraints[0], -o.constraint_margin - 1e-3) << o.constraint_margin;
+  }
+  EXPECT_LT(infeasible[1], infeasible[0] / 2) << infeasible[0] << " infeasible without the margin";
 }
 
 TEST(OptimizerTest, AnExceptionInAnEvaluationEndsTheSearchThroughItsCallerNotThroughNlopt) {

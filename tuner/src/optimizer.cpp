@@ -86,10 +86,10 @@ double RadicalInverse(unsigned long i, unsigned b) {
   return r;
 }
 
-// the points of the starts: start 0 at the given point, the others random or spread (Halton
-// points shifted by one seeded random vector, modulo 1), all drawn before any start runs so that
-// every start's point is known wherever it runs
-std::vector<std::vector<double>> StartPoints(const OptimizationProblem& problem, const SearchOptions& o) {
+// the given start point (clamped to the cube), then `count` - 1 random or spread points (Halton
+// points shifted by one seeded random vector, modulo 1): the starts' points, or the screen's after
+// the first; all drawn before any start runs so that every start's point is known wherever it runs
+std::vector<std::vector<double>> StartPoints(const OptimizationProblem& problem, const SearchOptions& o, int count) {
   static constexpr unsigned kPrimes[] = {2,  3,  5,  7,  11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53,
                                          59, 61, 67, 71, 73, 79, 83, 89, 97, 101, 103, 107, 109, 113};
   const std::size_t n = problem.start.size();
@@ -103,7 +103,7 @@ std::vector<std::vector<double>> StartPoints(const OptimizationProblem& problem,
   if (lds) {
     for (double& v : shift) v = Uniform01(&rng);
   }
-  for (int s = 1; s < o.starts; ++s) {
+  for (int s = 1; s < count; ++s) {
     std::vector<double> x(n);
     for (std::size_t i = 0; i < n; ++i) {
       if (lds) {
@@ -144,15 +144,8 @@ class Search {
     const std::string what = std::string(local ? "local " : "global ") + alg.name;
     const std::string how =
         constrained ? auglag ? "; constraints by augmented Lagrangian (AUGLAG)" : "; constraints native" : "";
-    if (result_.phases.size() <= static_cast<std::size_t>(index)) result_.phases.resize(index + 1);
+    BeginPhase(index, budget);
     result_.phases[index] = what + ", " + std::to_string(budget) + " evaluations budgeted" + how;
-    phase_ = index;
-    phase_budget_ = budget;
-    phase_spent_ = 0;
-    phase_hits_ = 0;
-    phase_failed_ = 0;
-    abandoned_ = false;
-    last_key_.clear();
 
     // NLopt counts the calls answered from the cache too: its own limit only guards against a
     // phase that keeps asking for known points; the phase's budget ends it (forced stop)
@@ -201,46 +194,87 @@ class Search {
     return out;
   }
 
-  // start s, independent of every other: its own cache (what is known before the search and its
-  // own evaluations), seed, point and budget
-  StartResult RunStart(int s, const AlgorithmInfo& alg, bool local, int budget, std::vector<double> x) {
+  // the screen (phase 0): each point evaluated once, in order, before the starts; its records are
+  // known to every start. Returns them, best first (feasible first).
+  std::vector<std::vector<double>> Screen(const std::vector<std::vector<double>>& points) {
+    BeginPhase(0, static_cast<int>(points.size()));
+    cache_ = known_;
+    const unsigned n = static_cast<unsigned>(problem_.dimension);
+    for (const std::vector<double>& x : points) {
+      if (!Value(n, x.data())) break;  // stopped
+    }
+    screen_ = result_.history;
+    const std::string hits = phase_hits_ > 0 ? "; " + std::to_string(phase_hits_) + " repeated points answered" : "";
+    result_.phases[0] = "screen: " + std::to_string(phase_spent_) + " of " + std::to_string(points.size()) +
+                        " spread points evaluated" + hits;
+    result_.cache_hits += phase_hits_;
+    screened_ = true;
+    screen_hits_ = phase_hits_;
+    std::vector<const EvaluationRecord*> order;
+    for (const EvaluationRecord& r : screen_) order.push_back(&r);
+    const double tol = options_.constraint_tolerance;
+    std::stable_sort(order.begin(), order.end(), [tol](const EvaluationRecord* a, const EvaluationRecord* b) {
+      return Better(a->value, b->value, tol);
+    });
+    std::vector<std::vector<double>> best;
+    for (const EvaluationRecord* r : order) best.push_back(r->x);
+    return best;
+  }
+
+  // start s (phase `index`), independent of every other: its own cache (what is known before the
+  // search, the screen's points and its own evaluations), seed, point and budget
+  StartResult RunStart(int s, int index, const AlgorithmInfo& alg, bool local, int budget, std::vector<double> x) {
     StartResult out;
     if (stopped_) {
       out.phase = std::string(local ? "local " : "global ") + alg.name + ": not run (the search was stopped)";
       out.stopped = true;
       out.stop_reason = stop_reason_;
-      if (result_.phases.size() <= static_cast<std::size_t>(s)) result_.phases.resize(s + 1);
-      result_.phases[s] = out.phase;
+      if (result_.phases.size() <= static_cast<std::size_t>(index)) result_.phases.resize(index + 1);
+      result_.phases[index] = out.phase;
       return out;
     }
     cache_ = known_;
+    for (const EvaluationRecord& r : screen_) cache_.emplace(Key(r.x), r.value);
     const std::size_t first = result_.history.size();
     const int hits_before = result_.cache_hits;
     nlopt_srand(static_cast<unsigned long>(options_.seed) * 7919ULL + static_cast<unsigned long>(s));  // CRS2, ISRES, ESCH
     abandon_after_ = options_.abandon_after >= 0 ? options_.abandon_after : problem_.dimension + 2;
-    const Phase p = RunPhase(s, alg, budget, local, &x);
+    const Phase p = RunPhase(index, alg, budget, local, &x);
     abandon_after_ = 0;
-    out.phase = result_.phases[s];
+    out.phase = result_.phases[index];
     out.records.assign(result_.history.begin() + static_cast<std::ptrdiff_t>(first), result_.history.end());
     out.cache_hits = result_.cache_hits - hits_before;
     out.stopped = stopped_;
+    out.spent = p.spent;
     out.stop_reason = stop_reason_;
     out.code = static_cast<int>(p.code);
     return out;
   }
 
-  // the whole search from its starts' results, in start order (as if they had run one after the other)
+  // the whole search from the screen and its starts' results, in start order (as if they had run
+  // one after the other)
   void Merge(const std::vector<StartResult>& starts) {
     OptimizeResult r;
-    r.phases.resize(starts.size());
+    const std::size_t offset = screened_ ? 1 : 0;
+    r.phases.resize(offset + starts.size());
+    if (offset > 0) {
+      r.phases[0] = result_.phases[0];
+      r.cache_hits = screen_hits_;
+      for (EvaluationRecord rec : screen_) {
+        rec.index = r.evaluations++;
+        r.replayed += rec.replayed ? 1 : 0;
+        Consider(rec, &r);
+        r.history.push_back(std::move(rec));
+      }
+    }
     for (std::size_t s = 0; s < starts.size(); ++s) {
       const StartResult& st = starts[s];
-      r.phases[s] = st.phase;
+      r.phases[offset + s] = st.phase;
       r.cache_hits += st.cache_hits;
       r.start_groups = std::max(r.start_groups, st.group + 1);
       for (EvaluationRecord rec : st.records) {
         rec.index = r.evaluations++;
-        rec.phase = static_cast<int>(s);
+        rec.phase = static_cast<int>(offset + s);
         r.replayed += rec.replayed ? 1 : 0;
         Consider(rec, &r);
         r.history.push_back(std::move(rec));
@@ -284,7 +318,8 @@ class Search {
     (void)grad;
     Search* s = static_cast<Search*>(data);
     const PointValue* v = s->SafeValue(n, x);
-    for (unsigned k = 0; k < m; ++k) c[k] = v ? v->constraints[k] : HUGE_VAL;
+    const std::vector<double>& margins = s->problem_.constraint_margins;
+    for (unsigned k = 0; k < m; ++k) c[k] = v ? v->constraints[k] + (k < margins.size() ? margins[k] : 0.0) : HUGE_VAL;
   }
 
   const PointValue* SafeValue(unsigned n, const double* x) noexcept {
@@ -293,7 +328,7 @@ class Search {
       return Value(n, x);
     } catch (...) {
       error_ = std::current_exception();
-      nlopt_force_stop(current_);
+      Stop();
       return nullptr;
     }
   }
@@ -309,7 +344,7 @@ class Search {
       return &it->second;
     }
     if (phase_spent_ >= phase_budget_ || result_.evaluations >= options_.max_evaluations) {
-      nlopt_force_stop(current_);
+      Stop();
       return nullptr;
     }
     EvaluationRecord rec;
@@ -322,7 +357,7 @@ class Search {
       ++result_.replayed;
     } else {
       if (!Admit()) {
-        nlopt_force_stop(current_);
+        Stop();
         return nullptr;
       }
       rec.value = problem_.evaluate(rec.x);
@@ -338,13 +373,29 @@ class Search {
     result_.history.push_back(std::move(rec));
     if (hooks_.on_evaluation) hooks_.on_evaluation(result_.history.back(), result_);
     phase_failed_ += result_.history.back().value.failed > 0 ? 1 : 0;
-    if (phase_spent_ >= phase_budget_) nlopt_force_stop(current_);  // this value is the phase's last
+    if (phase_spent_ >= phase_budget_) Stop();  // this value is the phase's last
     // feasibility first: a start that has met only failing (diverging) points ends
     if (abandon_after_ > 0 && phase_spent_ == abandon_after_ && phase_failed_ == phase_spent_) {
       abandoned_ = true;
-      nlopt_force_stop(current_);
+      Stop();
     }
     return v;
+  }
+
+  void BeginPhase(int index, int budget) {
+    if (result_.phases.size() <= static_cast<std::size_t>(index)) result_.phases.resize(index + 1);
+    phase_ = index;
+    phase_budget_ = budget;
+    phase_spent_ = 0;
+    phase_hits_ = 0;
+    phase_failed_ = 0;
+    abandoned_ = false;
+    last_key_.clear();
+  }
+
+  // ends the running NLopt phase (the screen runs without one)
+  void Stop() {
+    if (current_) nlopt_force_stop(current_);
   }
 
   // may another evaluation run? records why not
@@ -374,6 +425,9 @@ class Search {
   std::unordered_map<std::string, PointValue> known_;   // before the search
   std::unordered_map<std::string, PointValue> replay_;  // the interrupted run's evaluations
   std::unordered_map<std::string, PointValue> cache_;   // what the running phase knows
+  std::vector<EvaluationRecord> screen_;                // the screen's evaluations (known to every start)
+  bool screened_{false};                                // a screen ran (phase 0)
+  int screen_hits_{0};
   std::string last_key_;
   nlopt_opt current_{nullptr};
   std::exception_ptr error_;  // thrown by an evaluation or a hook, rethrown after nlopt_optimize
@@ -481,8 +535,19 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
   // the whole budget
   const AlgorithmInfo& start_alg = global ? *global : *local;
   const double share = local ? o.global_share : 1.0;
-  const int start_budget = global ? std::max(1, static_cast<int>(share * o.max_evaluations)) : o.max_evaluations;
-  const std::vector<std::vector<double>> points = StartPoints(problem, o);
+  int start_budget = global ? std::max(1, static_cast<int>(share * o.max_evaluations)) : o.max_evaluations;
+  std::vector<std::vector<double>> points = StartPoints(problem, o, o.starts);
+  // the screen, out of the starts' budget (each start keeps one evaluation at least): the starts
+  // after the first begin at its best points
+  int offset = 0;
+  if (const int count = std::min(o.screen, start_budget - o.starts); count > 0) {
+    std::vector<std::vector<double>> spread = StartPoints(problem, o, count + 1);
+    spread.erase(spread.begin());  // the given start is start 0's
+    const std::vector<std::vector<double>> best = search.Screen(spread);
+    for (std::size_t s = 1; s < points.size() && s - 1 < best.size(); ++s) points[s] = best[s - 1];
+    start_budget -= search.result().evaluations;
+    offset = 1;
+  }
   const auto run_start = [&](int s) {
     const int budget = (start_budget * (s + 1)) / o.starts - (start_budget * s) / o.starts;
     if (budget < 1) {
@@ -490,7 +555,7 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
       none.phase = std::string(global ? "global " : "local ") + start_alg.name + ": no budget";
       return none;
     }
-    return search.RunStart(s, start_alg, !global, budget, points[static_cast<std::size_t>(s)]);
+    return search.RunStart(s, offset + s, start_alg, !global, budget, points[static_cast<std::size_t>(s)]);
   };
   std::vector<StartResult> starts;
   if (hooks.run_starts) {
@@ -505,7 +570,7 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
     if (st.records.empty() && st.code == 0) continue;
     ran = true;
     last_code = static_cast<nlopt_result>(st.code);
-    last_spent = st.phase.find("budget spent") != std::string::npos;
+    last_spent = st.spent;
   }
   // local polishes from the best distinct points so far, sharing what is left of the budget (what
   // one leaves goes to the next); each answers every point evaluated before it. After local starts
@@ -521,7 +586,7 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
       if (budget < 1) continue;
       search.KnowAll();
       std::vector<double> x = from[j];
-      const Search::Phase p = search.RunPhase(o.starts + static_cast<int>(j), *local, budget, true, &x);
+      const Search::Phase p = search.RunPhase(offset + o.starts + static_cast<int>(j), *local, budget, true, &x);
       last_code = p.code;
       last_spent = p.spent;
       ran = true;

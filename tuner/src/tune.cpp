@@ -222,6 +222,9 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
   OptimizationProblem problem;
   problem.dimension = static_cast<int>(job.parameters.size());
   problem.constraint_count = job.ConstraintCount();
+  // the metric constraints are normalised, (metric - max) / max: the margin is a fraction of the
+  // bound; the never-diverge constraint (the fraction of runs that diverged) has none
+  problem.constraint_margins.assign(job.constraints.size(), job.search.constraint_margin);
   bool start_inside = true;  // the start's unit point maps back to the start gains exactly
   for (const TuneParameter& p : job.parameters) {
     problem.start.push_back(p.ToUnit(p.start));

@@ -46,6 +46,10 @@ struct OptimizationProblem {
   /// Points whose value is known before the search (e.g. the start, simulated to fix the
   /// normalizers): answered without an evaluation, by every phase.
   std::vector<std::pair<std::vector<double>, PointValue>> known;
+  /// How far inside its bound the algorithms are asked to keep each constraint: they see
+  /// c_k + margin_k <= 0, while feasibility and the best point are judged on c_k <= 0 (empty: no
+  /// margins). A local algorithm that follows an active constraint then steps on its feasible side.
+  std::vector<double> constraint_margins;
 };
 
 /// How to search. Algorithm names are NLopt's without the prefix ("GN_CRS2_LM", "LN_BOBYQA").
@@ -59,12 +63,14 @@ struct SearchOptions {
   int starts{4};                       // independent seeded starts (start 0 from `start`, the rest spread)
   std::string start_points{"lds"};     // the other starts' points: "random" or "lds" (shifted Halton)
   int polish_from{1};                  // local polishes, from the best this many distinct points
+  int screen{0};                       // spread points evaluated first; the starts after the first begin at the best
   int abandon_after{-1};  // a start whose first this many evaluations all failed ends (0: never; -1: dimension + 2)
   int max_evaluations{200};          // whole budget, all phases
   double global_share{0.6};          // fraction of the budget given to the global phases
   double max_wall_time_s{600};       // s, whole budget (checked before every evaluation)
   int seed{1};                       // seeds the random starts and NLopt's own generator
   double constraint_tolerance{1e-9};
+  double constraint_margin{0.0};   // the algorithms keep each bounded metric this fraction inside its bound
   double local_initial_step{0.1};  // in unit-cube coordinates
   double local_xtol{1e-4};         // relative x tolerance of the local polish
 
@@ -82,6 +88,12 @@ struct SearchOptions {
            &start_points,
            "points of the starts after the first: \"random\" (uniform) or \"lds\" (a Halton sequence, randomly "
            "shifted by the seed: better spread)");
+    v.Field("screen",
+            &screen,
+            Closed(0, kMaxEvaluations),
+            "-",
+            "spread points (start_points) evaluated before the starts, out of the starts' budget; the starts after "
+            "the first then begin at the best of them, feasible first, rather than at spread points (0: no screen)");
     v.Field("polish_from",
             &polish_from,
             Closed(1, kMaxStarts),
@@ -110,13 +122,20 @@ struct SearchOptions {
             "-",
             "initial step of the local phase, in unit-cube coordinates");
     v.Field("local_xtol", &local_xtol, Positive(), "-", "relative x tolerance of the local phase");
+    v.Field("constraint_margin",
+            &constraint_margin,
+            Closed(0.0, 0.5),
+            "-",
+            "the algorithms are asked to keep each constrained metric this fraction of its bound inside it (a "
+            "local phase following an active bound then steps on its feasible side); feasibility is still judged "
+            "on the bound itself");
   }
 };
 
 /// One evaluation, in call order.
 struct EvaluationRecord {
   int index{0};           // 0-based evaluation number
-  int phase{0};           // index into OptimizeResult::phases (starts first, in start order)
+  int phase{0};           // index into OptimizeResult::phases (the screen, the starts in start order, the polishes)
   std::vector<double> x;  // unit-cube point
   PointValue value;
   bool replayed{false};   // answered from the replay record (not evaluated in this run)
@@ -142,6 +161,7 @@ struct StartResult {
   std::vector<EvaluationRecord> records;  // its evaluations in call order (phase = the start's index)
   int cache_hits{0};
   bool stopped{false};                    // stopped on request or by the wall-time budget
+  bool spent{false};                      // it used its whole budget
   std::string stop_reason;
   int code{0};   // NLopt's result code (0: not run)
   int group{0};  // the group of processes that ran it (set by a distributed StartRunner)
