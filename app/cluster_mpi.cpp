@@ -11,8 +11,8 @@
 #include <mpi.h>
 
 #include <atomic>
-#include <cstdint>
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -86,7 +86,8 @@ void Worker(const campaign::Campaign& c, int threads) {
     const int n = static_cast<int>(range[1] - range[0]);
     std::vector<double> buf(static_cast<std::size_t>(n) * rs);
     try {
-      ParallelFor(n, threads, [&](int i) { Pack(campaign::RunOne(c, range[0] + i), &buf[static_cast<std::size_t>(i) * rs]); });
+      ParallelFor(
+          n, threads, [&](int i) { Pack(campaign::RunOne(c, range[0] + i), &buf[static_cast<std::size_t>(i) * rs]); });
     } catch (const std::exception& e) {
       const std::string text = "rank " + std::to_string(g_cluster.rank) + ": " + e.what();
       MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kTagError, MPI_COMM_WORLD);
@@ -106,7 +107,7 @@ void Root(const campaign::Campaign& c,
   const long total = c.runs();
   const std::size_t rs = RowSize();
   std::mutex mu;
-  long next_run = first;  // the first run not yet handed out
+  long next_run = first;                                            // the first run not yet handed out
   campaign::RowsInOrder delivered(first, total, sink, o.progress);  // under mu
   std::string failure;
   auto deliver = [&delivered](campaign::Row row) { delivered.Add(std::move(row)); };
@@ -412,8 +413,7 @@ void RunCampaignOnCluster(const campaign::Campaign& c,
   if (g_cluster.root()) {
     const long work = c.runs() - first;
     if (work < g_cluster.size) {
-      std::cerr << "auvtune: warning: " << g_cluster.size << " ranks for " << work
-                << " runs: some ranks stay idle\n";
+      std::cerr << "auvtune: warning: " << g_cluster.size << " ranks for " << work << " runs: some ranks stay idle\n";
     }
     Root(c, first, threads, o, sink);
   } else {

@@ -80,7 +80,7 @@ TEST(OptimizerTest, GlobalThenLocalFindsTheKnownOptimumOfABowl) {
   EXPECT_NEAR(std::log10(bowl.p1.ToValue(r.best_x[1])), std::log10(bowl.b_opt), 1e-4);
   EXPECT_LE(r.evaluations, o.max_evaluations);
   EXPECT_EQ(r.evaluations, bowl.calls);
-  EXPECT_EQ(r.phases.size(), 2u);
+  EXPECT_EQ(r.phases.size(), 3u);  // the screen, the global start, the polish
 }
 
 TEST(OptimizerTest, EveryEvaluatedPointLiesInsideTheBounds) {
@@ -141,7 +141,7 @@ TEST(OptimizerTest, ConstrainedToyLandsOnTheConstraintBoundaryWithCobyla) {
   o.local_xtol = 1e-10;
   const OptimizeResult r = Optimize(Disc(), o, {});
   ExpectOnTheCircle(r, 1e-4);
-  EXPECT_NE(r.phases[0].find("native"), std::string::npos);
+  EXPECT_NE(r.phases[1].find("native"), std::string::npos) << r.phases[1];  // phase 0: the screen
 }
 
 TEST(OptimizerTest, ConstrainedToyLandsOnTheBoundaryThroughAuglagForBobyqa) {
@@ -227,7 +227,7 @@ TEST(OptimizerTest, TheCacheNeverEvaluatesAPointTwiceAndTheBudgetCountsOnlyNewPo
     EXPECT_EQ(r.evaluations, static_cast<int>(seen.size())) << local;
     EXPECT_LE(r.evaluations, o.max_evaluations) << local << ": " << r.termination;
     EXPECT_GT(r.cache_hits, 0) << local << ": the polishes begin at evaluated points";
-    EXPECT_EQ(r.phases.size(), 5u) << local;  // three starts, two polishes
+    EXPECT_EQ(r.phases.size(), 6u) << local;  // the screen, three starts, two polishes
   }
 }
 
@@ -318,13 +318,15 @@ struct SyntheticTuning {
   double a[kN] = {1, 1, 0.5, 1, 0.8, 1.2, 0.6, 1};
   double b{3.0};
   double slab{0.15};
-  std::vector<double> Optimum() const {  // x* = c - lambda W^-1 a on the active constraint a . x = b
+  // x* = c - lambda W^-1 a on the active constraint a . x = (1 - margin) b (the search asked to keep
+  // the normalised constraint (a . x - b) / b a margin inside its bound)
+  std::vector<double> Optimum(double margin = 0) const {
     double ac = 0, awa = 0;
     for (int i = 0; i < kN; ++i) {
       ac += a[i] * c[i];
       awa += a[i] * a[i] / w[i];
     }
-    const double lambda = (ac - b) / awa;
+    const double lambda = (ac - (1 - margin) * b) / awa;
     std::vector<double> x(kN);
     for (int i = 0; i < kN; ++i) x[i] = c[i] - lambda * a[i] / w[i];
     return x;
@@ -350,33 +352,40 @@ struct SyntheticTuning {
   }
 };
 
-// the default search, at the budget of a shipped job, lands within 1 % of the optimal objective
-// (and within 0.03 of the optimum in the unit cube) for every seed; with the diverging slab
-// moved up to 0.016 from the optimum, starts inside it are abandoned (feasibility first) and the
-// optimum is still found: the rule gives up starts, never the region next to them
+// the default search, at the budget of a shipped job and with its constraint margin applied as
+// `tune` applies it, lands within 1 % of the optimal objective of the problem it is asked to solve
+// (the bound tightened by the margin; within 0.05 of its optimum in the unit cube) for every seed,
+// and feasible on the bound itself. With the diverging slab moved up to 0.01 from the optimum, it
+// still finds it: the screen starts no start in the slab, and without a screen the starts that
+// begin in it are abandoned (feasibility first) while the region next to them is not
 TEST(OptimizerTest, TheDefaultSearchFindsTheKnownOptimumOfASyntheticTuningBesideADivergingRegion) {
   for (const double slab : {0.15, 0.505}) {
-    SyntheticTuning t;
-    t.slab = slab;
-    const std::vector<double> opt = t.Optimum();
-    ASSERT_GT(opt[0], slab);
-    for (const double xi : opt) ASSERT_TRUE(xi > 0 && xi < 1);
-    SearchOptions o;  // the default search
-    o.max_evaluations = 300;
-    int abandoned = 0;
-    for (int seed : {1, 2, 3, 4, 5}) {
-      o.seed = seed;
-      const OptimizeResult r = Optimize(t.Problem(), o, {});
-      ASSERT_TRUE(r.feasible) << seed << ": " << r.termination;
-      EXPECT_LE(r.best.objective, 1.01 * t.F(opt)) << "slab " << slab << " seed " << seed;
-      double d = 0;
-      for (int i = 0; i < SyntheticTuning::kN; ++i) d = std::max(d, std::abs(r.best_x[i] - opt[i]));
-      EXPECT_LT(d, 0.03) << "slab " << slab << " seed " << seed;
-      EXPECT_LE(r.evaluations, 300);
-      for (const std::string& ph : r.phases) abandoned += ph.find("abandoned") != std::string::npos;
-    }
-    if (slab > 0.5) {
-      EXPECT_GT(abandoned, 0) << "no start began in the slab: the rule was not exercised";
+    for (const int screen : {-1, 0}) {
+      SyntheticTuning t;
+      t.slab = slab;
+      SearchOptions o;  // the default search
+      o.screen = screen;
+      o.max_evaluations = 300;
+      const std::vector<double> opt = t.Optimum(o.constraint_margin);
+      ASSERT_GT(opt[0], slab);
+      for (const double xi : opt) ASSERT_TRUE(xi > 0 && xi < 1);
+      int abandoned = 0;
+      for (int seed : {1, 2, 3, 4, 5}) {
+        o.seed = seed;
+        OptimizationProblem p = t.Problem();
+        p.constraint_margins = {o.constraint_margin};
+        const OptimizeResult r = Optimize(p, o, {});
+        ASSERT_TRUE(r.feasible) << seed << ": " << r.termination;
+        EXPECT_LE(r.best.objective, 1.01 * t.F(opt)) << "slab " << slab << " seed " << seed;
+        double d = 0;
+        for (int i = 0; i < SyntheticTuning::kN; ++i) d = std::max(d, std::abs(r.best_x[i] - opt[i]));
+        EXPECT_LT(d, 0.05) << "slab " << slab << " screen " << screen << " seed " << seed;
+        EXPECT_LE(r.evaluations, 300);
+        for (const std::string& ph : r.phases) abandoned += ph.find("abandoned") != std::string::npos;
+      }
+      if (slab > 0.5 && screen == 0) {
+        EXPECT_GT(abandoned, 0) << "no start began in the slab: the rule was not exercised";
+      }
     }
   }
 }

@@ -72,7 +72,9 @@ class NloptHandle {
 };
 
 // a unit-cube point as the key of the evaluation cache: its exact bits
-std::string Key(unsigned n, const double* x) { return std::string(reinterpret_cast<const char*>(x), n * sizeof(double)); }
+std::string Key(unsigned n, const double* x) {
+  return std::string(reinterpret_cast<const char*>(x), n * sizeof(double));
+}
 std::string Key(const std::vector<double>& x) { return Key(static_cast<unsigned>(x.size()), x.data()); }
 
 // the radical inverse of i in base b (the Halton sequence's coordinate)
@@ -90,8 +92,8 @@ double RadicalInverse(unsigned long i, unsigned b) {
 // points shifted by one seeded random vector, modulo 1): the starts' points, or the screen's after
 // the first; all drawn before any start runs so that every start's point is known wherever it runs
 std::vector<std::vector<double>> StartPoints(const OptimizationProblem& problem, const SearchOptions& o, int count) {
-  static constexpr unsigned kPrimes[] = {2,  3,  5,  7,  11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53,
-                                         59, 61, 67, 71, 73, 79, 83, 89, 97, 101, 103, 107, 109, 113};
+  static constexpr unsigned kPrimes[] = {2,  3,  5,  7,  11, 13, 17, 19, 23, 29, 31,  37,  41,  43,  47,
+                                         53, 59, 61, 67, 71, 73, 79, 83, 89, 97, 101, 103, 107, 109, 113};
   const std::size_t n = problem.start.size();
   std::mt19937_64 rng(static_cast<std::uint64_t>(o.seed));
   std::vector<std::vector<double>> points;
@@ -137,7 +139,8 @@ class Search {
   };
 
   // runs phase `index` from x (in place), answering from `cache` (grown with its evaluations)
-  Phase RunPhase(int index, const AlgorithmInfo& alg, int budget, bool local, std::vector<double>* x) {
+  // (`step`: the local algorithm's initial step, unit cube)
+  Phase RunPhase(int index, const AlgorithmInfo& alg, int budget, bool local, double step, std::vector<double>* x) {
     const unsigned n = static_cast<unsigned>(problem_.dimension);
     const bool constrained = problem_.constraint_count > 0;
     const bool auglag = constrained && !alg.constraints;
@@ -162,12 +165,12 @@ class Search {
     }
     nlopt_set_maxeval(main.get(), call_limit);
     if (local) {
-      nlopt_set_initial_step1(main.get(), options_.local_initial_step);
+      nlopt_set_initial_step1(main.get(), step);
       nlopt_set_xtol_rel(main.get(), options_.local_xtol);
     }
     if (auglag) {
       const NloptHandle sub(nlopt_create(alg.id, n));
-      if (local) nlopt_set_initial_step1(sub.get(), options_.local_initial_step);
+      if (local) nlopt_set_initial_step1(sub.get(), step);
       nlopt_set_xtol_rel(sub.get(), options_.local_xtol);
       nlopt_set_lower_bounds(sub.get(), lo.data());
       nlopt_set_upper_bounds(sub.get(), hi.data());
@@ -183,10 +186,10 @@ class Search {
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
     out.spent = phase_spent_ >= budget;
     // what the phase spent, and how it ended
-    const std::string ended = out.spent       ? "budget spent"
-                              : abandoned_ ? "abandoned: its first " + std::to_string(phase_spent_) +
-                                                 " evaluations all failed"
-                                           : std::string("NLopt ") + nlopt_result_to_string(out.code);
+    const std::string ended = out.spent ? "budget spent"
+                              : abandoned_
+                                  ? "abandoned: its first " + std::to_string(phase_spent_) + " evaluations all failed"
+                                  : std::string("NLopt ") + nlopt_result_to_string(out.code);
     const std::string hits = phase_hits_ > 0 ? "; " + std::to_string(phase_hits_) + " repeated points answered" : "";
     result_.phases[index] = what + ": " + std::to_string(phase_spent_) + " of " + std::to_string(budget) +
                             " evaluations" + how + hits + "; " + ended;
@@ -195,8 +198,8 @@ class Search {
   }
 
   // the screen (phase 0): each point evaluated once, in order, before the starts; its records are
-  // known to every start. Returns them, best first (feasible first).
-  std::vector<std::vector<double>> Screen(const std::vector<std::vector<double>>& points) {
+  // known to every start
+  void Screen(const std::vector<std::vector<double>>& points) {
     BeginPhase(0, static_cast<int>(points.size()));
     cache_ = known_;
     const unsigned n = static_cast<unsigned>(problem_.dimension);
@@ -210,15 +213,6 @@ class Search {
     result_.cache_hits += phase_hits_;
     screened_ = true;
     screen_hits_ = phase_hits_;
-    std::vector<const EvaluationRecord*> order;
-    for (const EvaluationRecord& r : screen_) order.push_back(&r);
-    const double tol = options_.constraint_tolerance;
-    std::stable_sort(order.begin(), order.end(), [tol](const EvaluationRecord* a, const EvaluationRecord* b) {
-      return Better(a->value, b->value, tol);
-    });
-    std::vector<std::vector<double>> best;
-    for (const EvaluationRecord* r : order) best.push_back(r->x);
-    return best;
   }
 
   // start s (phase `index`), independent of every other: its own cache (what is known before the
@@ -237,9 +231,13 @@ class Search {
     for (const EvaluationRecord& r : screen_) cache_.emplace(Key(r.x), r.value);
     const std::size_t first = result_.history.size();
     const int hits_before = result_.cache_hits;
-    nlopt_srand(static_cast<unsigned long>(options_.seed) * 7919ULL + static_cast<unsigned long>(s));  // CRS2, ISRES, ESCH
+    nlopt_srand(static_cast<unsigned long>(options_.seed) * 7919ULL +
+                static_cast<unsigned long>(s));  // CRS2, ISRES, ESCH
     abandon_after_ = options_.abandon_after >= 0 ? options_.abandon_after : problem_.dimension + 2;
-    const Phase p = RunPhase(index, alg, budget, local, &x);
+    // a local start from a spread or screened point may take its own initial step
+    const double step =
+        s > 0 && options_.spread_initial_step > 0 ? options_.spread_initial_step : options_.local_initial_step;
+    const Phase p = RunPhase(index, alg, budget, local, step, &x);
     abandon_after_ = 0;
     out.phase = result_.phases[index];
     out.records.assign(result_.history.begin() + static_cast<std::ptrdiff_t>(first), result_.history.end());
@@ -540,10 +538,12 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
   // the screen, out of the starts' budget (each start keeps one evaluation at least): the starts
   // after the first begin at its best points
   int offset = 0;
-  if (const int count = std::min(o.screen, start_budget - o.starts); count > 0) {
+  const int screen = o.screen >= 0 ? o.screen : 3 * n;
+  if (const int count = std::min(screen, start_budget - o.starts); count > 0) {
     std::vector<std::vector<double>> spread = StartPoints(problem, o, count + 1);
     spread.erase(spread.begin());  // the given start is start 0's
-    const std::vector<std::vector<double>> best = search.Screen(spread);
+    search.Screen(spread);
+    const std::vector<std::vector<double>> best = BestPoints(search.result(), {}, o.starts - 1, o.constraint_tolerance);
     for (std::size_t s = 1; s < points.size() && s - 1 < best.size(); ++s) points[s] = best[s - 1];
     start_budget -= search.result().evaluations;
     offset = 1;
@@ -586,7 +586,8 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
       if (budget < 1) continue;
       search.KnowAll();
       std::vector<double> x = from[j];
-      const Search::Phase p = search.RunPhase(offset + o.starts + static_cast<int>(j), *local, budget, true, &x);
+      const Search::Phase p =
+          search.RunPhase(offset + o.starts + static_cast<int>(j), *local, budget, true, o.local_initial_step, &x);
       last_code = p.code;
       last_spent = p.spent;
       ran = true;

@@ -54,25 +54,28 @@ struct OptimizationProblem {
 
 /// How to search. Algorithm names are NLopt's without the prefix ("GN_CRS2_LM", "LN_BOBYQA").
 struct SearchOptions {
-  // The default is what the tuner-efficiency benchmark measured best on gappc_nominal
-  // (scripts/tuner-efficiency.py, results/tuned/efficiency/screen/): multi-start COBYLA from spread
-  // points, feasibility first, then a polish of the best point with what the starts left. On the
-  // DCARC, PPC and LOS-PID jobs Optuna's TPE still does better (results/tuned/efficiency/).
-  std::string global{""};              // "" : no global phase (the starts are local phases)
-  std::string local{"LN_COBYLA"};      // "" : no local phase
-  int starts{4};                       // independent seeded starts (start 0 from `start`, the rest spread)
-  std::string start_points{"lds"};     // the other starts' points: "random" or "lds" (shifted Halton)
-  int polish_from{1};                  // local polishes, from the best this many distinct points
-  int screen{0};                       // spread points evaluated first; the starts after the first begin at the best
-  int abandon_after{-1};  // a start whose first this many evaluations all failed ends (0: never; -1: dimension + 2)
-  int max_evaluations{200};          // whole budget, all phases
-  double global_share{0.6};          // fraction of the budget given to the global phases
-  double max_wall_time_s{600};       // s, whole budget (checked before every evaluation)
-  int seed{1};                       // seeds the random starts and NLopt's own generator
+  // The default is what the tuner-efficiency benchmark measured best over the shipped jobs
+  // (scripts/tuner-efficiency.py; results/tuned/efficiency/explore/ chose it, efficiency/ measures
+  // it against Optuna's TPE): a screen of 3 x dimension spread points, then three COBYLA starts
+  // (from the given gains with small steps, from the two best screened points with larger ones),
+  // each keeping the constraints 1 % inside their bounds, feasibility first, then a polish of the
+  // best point with what the starts left.
+  std::string global{""};           // "" : no global phase (the starts are local phases)
+  std::string local{"LN_COBYLA"};   // "" : no local phase
+  int starts{3};                    // independent seeded starts (start 0 from `start`, the rest spread)
+  std::string start_points{"lds"};  // the other starts' points: "random" or "lds" (shifted Halton)
+  int polish_from{1};               // local polishes, from the best this many distinct points
+  int screen{-1};  // spread points evaluated first, the later starts begin at the best (0: none; -1: 3 x dimension)
+  int abandon_after{-1};     // a start whose first this many evaluations all failed ends (0: never; -1: dimension + 2)
+  int max_evaluations{200};  // whole budget, all phases
+  double global_share{0.6};  // fraction of the budget given to the global phases
+  double max_wall_time_s{600};  // s, whole budget (checked before every evaluation)
+  int seed{1};                  // seeds the random starts and NLopt's own generator
   double constraint_tolerance{1e-9};
-  double constraint_margin{0.0};   // the algorithms keep each bounded metric this fraction inside its bound
-  double local_initial_step{0.1};  // in unit-cube coordinates
-  double local_xtol{1e-4};         // relative x tolerance of the local polish
+  double constraint_margin{0.01};    // the algorithms keep each bounded metric this fraction inside its bound
+  double local_initial_step{0.1};    // in unit-cube coordinates
+  double spread_initial_step{0.25};  // of the local starts after the first (0: local_initial_step)
+  double local_xtol{1e-4};           // relative x tolerance of the local polish
 
   static constexpr int kMaxEvaluations = 10000000;
   static constexpr int kMaxStarts = 1000;
@@ -90,10 +93,11 @@ struct SearchOptions {
            "shifted by the seed: better spread)");
     v.Field("screen",
             &screen,
-            Closed(0, kMaxEvaluations),
+            Closed(-1, kMaxEvaluations),
             "-",
             "spread points (start_points) evaluated before the starts, out of the starts' budget; the starts after "
-            "the first then begin at the best of them, feasible first, rather than at spread points (0: no screen)");
+            "the first then begin at the best of them, feasible first, rather than at spread points (0: no screen; "
+            "-1: 3 x the number of parameters)");
     v.Field("polish_from",
             &polish_from,
             Closed(1, kMaxStarts),
@@ -121,6 +125,12 @@ struct SearchOptions {
             Rule{0.0, 1.0, true, false},
             "-",
             "initial step of the local phase, in unit-cube coordinates");
+    v.Field("spread_initial_step",
+            &spread_initial_step,
+            Rule{0.0, 1.0, false, false},
+            "-",
+            "initial step of the local starts after the first (from spread or screened points, far from the given "
+            "gains), in unit-cube coordinates (0: local_initial_step)");
     v.Field("local_xtol", &local_xtol, Positive(), "-", "relative x tolerance of the local phase");
     v.Field("constraint_margin",
             &constraint_margin,
@@ -138,14 +148,14 @@ struct EvaluationRecord {
   int phase{0};           // index into OptimizeResult::phases (the screen, the starts in start order, the polishes)
   std::vector<double> x;  // unit-cube point
   PointValue value;
-  bool replayed{false};   // answered from the replay record (not evaluated in this run)
+  bool replayed{false};  // answered from the replay record (not evaluated in this run)
 };
 
 struct OptimizeResult {
   std::vector<double> best_x;  // unit cube
   PointValue best;
-  int best_index{-1};    // evaluation that produced best_x (-1: a known point, or none)
-  bool feasible{false};  // best satisfies every constraint
+  int best_index{-1};               // evaluation that produced best_x (-1: a known point, or none)
+  bool feasible{false};             // best satisfies every constraint
   int evaluations{0};               // spent: evaluated or replayed (answers from the cache are not)
   int replayed{0};                  // evaluations answered from the replay record
   int cache_hits{0};                // points asked for again, answered without an evaluation
@@ -160,8 +170,8 @@ struct StartResult {
   std::string phase;                      // what the start ran, and how it ended
   std::vector<EvaluationRecord> records;  // its evaluations in call order (phase = the start's index)
   int cache_hits{0};
-  bool stopped{false};                    // stopped on request or by the wall-time budget
-  bool spent{false};                      // it used its whole budget
+  bool stopped{false};  // stopped on request or by the wall-time budget
+  bool spent{false};    // it used its whole budget
   std::string stop_reason;
   int code{0};   // NLopt's result code (0: not run)
   int group{0};  // the group of processes that ran it (set by a distributed StartRunner)
@@ -169,8 +179,7 @@ struct StartResult {
 
 /// Runs the starts: returns run(s) for s in [0, count), in start order. A distributed runner (MPI)
 /// runs a share of them on each group of processes and gathers the results on every process.
-using StartRunner =
-    std::function<std::vector<StartResult>(int count, const std::function<StartResult(int)>& run)>;
+using StartRunner = std::function<std::vector<StartResult>(int count, const std::function<StartResult(int)>& run)>;
 
 /// Hooks into a running search; all may be empty.
 struct SearchHooks {
