@@ -57,7 +57,33 @@ SEARCHES = {
                         "polish_from": 3},
     "isres_bobyqa": {"global": "GN_ISRES", "local": "LN_BOBYQA", "starts": 2, "global_share": 0.5,
                      "polish_from": 2},
-    # the default of `tune` (SearchOptions): the fields a job may leave out
+    # explored on five jobs (seed 1) after the default above lost to TPE on the DCARC, PPC and
+    # LOS-PID jobs (results/tuned/efficiency/explore/): one start with the whole budget, larger
+    # initial steps, a constraint margin, a screen of spread points; the last is the new default
+    "cobyla1": {"global": "", "local": "LN_COBYLA", "starts": 1},
+    "cobyla1_step25": {"global": "", "local": "LN_COBYLA", "starts": 1, "local_initial_step": 0.25},
+    "cobyla1_step25_margin": {"global": "", "local": "LN_COBYLA", "starts": 1, "local_initial_step": 0.25,
+                              "constraint_margin": 0.01},
+    "cobyla2_lds_ff": {"global": "", "local": "LN_COBYLA", "starts": 2, "start_points": "lds", "abandon_after": -1},
+    "cobyla2_lds_ff_step25": {"global": "", "local": "LN_COBYLA", "starts": 2, "start_points": "lds",
+                              "abandon_after": -1, "local_initial_step": 0.25},
+    "cobyla2_lds_ff_step25_margin": {"global": "", "local": "LN_COBYLA", "starts": 2, "start_points": "lds",
+                                     "abandon_after": -1, "local_initial_step": 0.25, "constraint_margin": 0.01},
+    "cobyla3_screen_step25": {"global": "", "local": "LN_COBYLA", "starts": 3, "start_points": "lds",
+                              "abandon_after": -1, "local_initial_step": 0.25, "screen": 24},
+    "cobyla3_screen_step25_margin": {"global": "", "local": "LN_COBYLA", "starts": 3, "start_points": "lds",
+                                     "abandon_after": -1, "local_initial_step": 0.25, "screen": 24,
+                                     "constraint_margin": 0.01},
+    "cobyla3_screen_step18_margin": {"global": "", "local": "LN_COBYLA", "starts": 3, "start_points": "lds",
+                                     "abandon_after": -1, "local_initial_step": 0.18, "screen": 24,
+                                     "constraint_margin": 0.01},
+    "cobyla3_screen_margin": {"global": "", "local": "LN_COBYLA", "starts": 3, "start_points": "lds",
+                              "abandon_after": -1, "screen": 24, "constraint_margin": 0.01},
+    "cobyla3_screen_spread25_margin": {"global": "", "local": "LN_COBYLA", "starts": 3, "start_points": "lds",
+                                       "abandon_after": -1, "spread_initial_step": 0.25, "screen": 24,
+                                       "constraint_margin": 0.01},
+    # the default of `tune` (SearchOptions): the fields a job may leave out (in the 8-parameter
+    # shipped jobs, cobyla3_screen_spread25_margin)
     "default": {},
 }
 
@@ -69,6 +95,9 @@ for _name, _search in SEARCHES.items():
         _search.setdefault("start_points", "random")
         _search.setdefault("abandon_after", 0)
         _search.setdefault("polish_from", 1)
+        _search.setdefault("screen", 0)
+        _search.setdefault("constraint_margin", 0.0)
+        _search.setdefault("spread_initial_step", 0.0)
 
 
 def shipped_jobs():
@@ -260,6 +289,8 @@ def main():
     ap.add_argument("--parallel", type=int, default=2, help="runs at once (each on one thread)")
     ap.add_argument("--fresh", action="store_true", help="forget the runs kept in OUT/runs/ by an earlier call")
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "tuned", "efficiency"))
+    ap.add_argument("--kept-only", action="store_true",
+                    help="run nothing: report the (job, search) pairs whose runs OUT/runs/ holds for every seed")
     a = ap.parse_args()
 
     jobs = shipped_jobs()
@@ -305,6 +336,8 @@ def main():
             with open(kept(*t)) as f:
                 results[t] = json.load(f)
             tasks.remove(t)
+    if a.kept_only:
+        tasks = []
     t_start = time.monotonic()
     try:
         with concurrent.futures.ThreadPoolExecutor(max_workers=a.parallel) as pool:
@@ -346,6 +379,8 @@ def main():
         entry = {"job": job["name"], "file": j, "budget": budget, "searches": {}}
         curves = {}
         for n in names:
+            if any((j, n, seed) not in results for seed in seeds):
+                continue  # --kept-only: not run
             rs = [results[(j, n, seed)] for seed in seeds]
             best = [r["best"] for r in rs]
             med = statistics.median(best)
@@ -368,8 +403,9 @@ def main():
             md.append(f"| {job['name']} | {budget} | {n} | {med:.4g} | {worst:.4g} | {ratio} | "
                       f"{100 * e['diverged_fraction']:.0f} % | {100 * e['infeasible_fraction']:.0f} % | "
                       f"{e['seconds_per_evaluation']:.3f} |")
-        report["jobs"].append(entry)
-        gnuplot_curves(a.out, job["name"], curves, budget)
+        if curves:
+            report["jobs"].append(entry)
+            gnuplot_curves(a.out, job["name"], curves, budget)
     md += ["", "Diverged: evaluations with at least one training run that diverged. Infeasible: the others that "
            "break a constraint. s / evaluation: search wall time over evaluations, one thread, two runs at once "
            "on the machine (TPE's includes its own sampling).", ""]
