@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "auv/tuner/optimizer.hpp"
-
 #include "auv/tuner/tune.hpp"
 #include "auv/tuner/tune_job.hpp"
 

@@ -190,7 +190,7 @@ class Search {
                               : abandoned_
                                   ? "abandoned: its first " + std::to_string(phase_spent_) + " evaluations all failed"
                                   : std::string("NLopt ") + nlopt_result_to_string(out.code);
-    const std::string hits = phase_hits_ > 0 ? "; " + std::to_string(phase_hits_) + " repeated points answered" : "";
+    const std::string hits = HitsText();
     result_.phases[index] = what + ": " + std::to_string(phase_spent_) + " of " + std::to_string(budget) +
                             " evaluations" + how + hits + "; " + ended;
     result_.cache_hits += phase_hits_;
@@ -207,7 +207,7 @@ class Search {
       if (!Value(n, x.data())) break;  // stopped
     }
     screen_ = result_.history;
-    const std::string hits = phase_hits_ > 0 ? "; " + std::to_string(phase_hits_) + " repeated points answered" : "";
+    const std::string hits = HitsText();
     result_.phases[0] = "screen: " + std::to_string(phase_spent_) + " of " + std::to_string(points.size()) +
                         " spread points evaluated" + hits;
     result_.cache_hits += phase_hits_;
@@ -255,28 +255,27 @@ class Search {
     OptimizeResult r;
     const std::size_t offset = screened_ ? 1 : 0;
     r.phases.resize(offset + starts.size());
-    if (offset > 0) {
-      r.phases[0] = result_.phases[0];
-      r.cache_hits = screen_hits_;
-      for (EvaluationRecord rec : screen_) {
+    // appends a phase's records, numbered in the merged order
+    const auto append = [this, &r](const std::vector<EvaluationRecord>& records, std::size_t phase) {
+      for (EvaluationRecord rec : records) {
         rec.index = r.evaluations++;
+        rec.phase = static_cast<int>(phase);
         r.replayed += rec.replayed ? 1 : 0;
         Consider(rec, &r);
         r.history.push_back(std::move(rec));
       }
+    };
+    if (offset > 0) {
+      r.phases[0] = result_.phases[0];
+      r.cache_hits = screen_hits_;
+      append(screen_, 0);
     }
     for (std::size_t s = 0; s < starts.size(); ++s) {
       const StartResult& st = starts[s];
       r.phases[offset + s] = st.phase;
       r.cache_hits += st.cache_hits;
       r.start_groups = std::max(r.start_groups, st.group + 1);
-      for (EvaluationRecord rec : st.records) {
-        rec.index = r.evaluations++;
-        rec.phase = static_cast<int>(offset + s);
-        r.replayed += rec.replayed ? 1 : 0;
-        Consider(rec, &r);
-        r.history.push_back(std::move(rec));
-      }
+      append(st.records, offset + s);
       if (st.stopped && !stopped_) {
         stopped_ = true;
         stop_reason_ = st.stop_reason;
@@ -389,6 +388,11 @@ class Search {
     phase_failed_ = 0;
     abandoned_ = false;
     last_key_.clear();
+  }
+
+  // the running phase's points asked for again, as its description says them
+  std::string HitsText() const {
+    return phase_hits_ > 0 ? "; " + std::to_string(phase_hits_) + " repeated points answered" : "";
   }
 
   // ends the running NLopt phase (the screen runs without one)
