@@ -82,6 +82,16 @@ SEARCHES = {
     "cobyla3_screen_spread25_margin": {"global": "", "local": "LN_COBYLA", "starts": 3, "start_points": "lds",
                                        "abandon_after": -1, "spread_initial_step": 0.25, "screen": 24,
                                        "constraint_margin": 0.01},
+    # the search above, keeping 30 % or 50 % of the budget for the polish of the best point (the
+    # starts had spent it all, and start 0 was still improving when its share ran out)
+    "cobyla3_screen_spread25_margin_polish30": {"global": "", "local": "LN_COBYLA", "starts": 3,
+                                                "start_points": "lds", "abandon_after": -1,
+                                                "spread_initial_step": 0.25, "screen": 24,
+                                                "constraint_margin": 0.01, "polish_share": 0.3},
+    "cobyla3_screen_spread25_margin_polish50": {"global": "", "local": "LN_COBYLA", "starts": 3,
+                                                "start_points": "lds", "abandon_after": -1,
+                                                "spread_initial_step": 0.25, "screen": 24,
+                                                "constraint_margin": 0.01, "polish_share": 0.5},
     # the default of `tune` (SearchOptions): the fields a job may leave out (in the 8-parameter
     # shipped jobs, cobyla3_screen_spread25_margin)
     "default": {},
@@ -98,6 +108,7 @@ for _name, _search in SEARCHES.items():
         _search.setdefault("screen", 0)
         _search.setdefault("constraint_margin", 0.0)
         _search.setdefault("spread_initial_step", 0.0)
+        _search.setdefault("polish_share", 0.0)
 
 
 def shipped_jobs():

@@ -447,6 +447,31 @@ TEST(OptimizerTest, AConstraintMarginKeepsTheSearchOnTheFeasibleSideOfAnActiveBo
   EXPECT_LT(infeasible[1], infeasible[0] / 2) << infeasible[0] << " infeasible without the margin";
 }
 
+// local starts that would spend the whole budget are held to (1 - polish_share) of it, and the
+// polish of the best point gets the rest
+TEST(OptimizerTest, APolishShareKeepsItsFractionOfTheBudgetFromTheStartsForThePolish) {
+  SyntheticTuning t;
+  SearchOptions o;
+  o.starts = 2;
+  o.screen = 0;
+  o.max_evaluations = 200;
+  o.local_xtol = 1e-14;  // the starts do not converge before their budget
+  std::map<int, int> per_phase[2];
+  for (int k : {0, 1}) {
+    o.polish_share = k == 0 ? 0.0 : 0.4;
+    const OptimizeResult r = Optimize(t.Problem(), o, {});
+    for (const EvaluationRecord& e : r.history) ++per_phase[k][e.phase];
+    EXPECT_LE(r.evaluations, o.max_evaluations);
+    EXPECT_TRUE(r.feasible);
+  }
+  // without a share the two starts take it all; with one they take at most 60 % of it, and the
+  // polish (phase 2) spends the rest
+  EXPECT_GT(per_phase[0][0] + per_phase[0][1], 120);
+  EXPECT_LE(per_phase[1][0] + per_phase[1][1], 120);
+  EXPECT_GT(per_phase[1][2], 0);
+  EXPECT_EQ(per_phase[1][0] + per_phase[1][1] + per_phase[1][2], 200);
+}
+
 TEST(OptimizerTest, AnExceptionInAnEvaluationEndsTheSearchThroughItsCallerNotThroughNlopt) {
   // the evaluation throws on its 5th call, inside NLopt's C callback: Optimize rethrows it after
   // NLopt has returned (no exception crosses the C frames, no optimizer handle is left behind)

@@ -537,7 +537,9 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
   // the whole budget
   const AlgorithmInfo& start_alg = global ? *global : *local;
   const double share = local ? o.global_share : 1.0;
-  int start_budget = global ? std::max(1, static_cast<int>(share * o.max_evaluations)) : o.max_evaluations;
+  // after local starts, polish_share of the budget is kept for the polishes
+  int start_budget = global ? std::max(1, static_cast<int>(share * o.max_evaluations))
+                            : std::max(1, o.max_evaluations - static_cast<int>(o.polish_share * o.max_evaluations));
   std::vector<std::vector<double>> points = StartPoints(problem, o, o.starts);
   // the screen, out of the starts' budget (each start keeps one evaluation at least): the starts
   // after the first begin at its best points

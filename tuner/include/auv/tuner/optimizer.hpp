@@ -55,11 +55,11 @@ struct OptimizationProblem {
 /// How to search. Algorithm names are NLopt's without the prefix ("GN_CRS2_LM", "LN_BOBYQA").
 struct SearchOptions {
   // The default is what the tuner-efficiency benchmark measured best over the shipped jobs
-  // (scripts/tuner-efficiency.py; results/tuned/efficiency/explore/ chose it, efficiency/ measures
-  // it against Optuna's TPE): a screen of 3 x dimension spread points, then three COBYLA starts
-  // (from the given gains with small steps, from the two best screened points with larger ones),
-  // each keeping the constraints 1 % inside their bounds, feasibility first, then a polish of the
-  // best point with what the starts left.
+  // (scripts/tuner-efficiency.py; results/tuned/efficiency/explore/ and polish/ chose it,
+  // efficiency/ measures it against Optuna's TPE): a screen of 3 x dimension spread points, then
+  // three COBYLA starts (from the given gains with small steps, from the two best screened points
+  // with larger ones), each keeping the constraints 1 % inside their bounds, feasibility first,
+  // sharing 70 % of the budget; then a polish of the best point with the rest.
   std::string global{""};           // "" : no global phase (the starts are local phases)
   std::string local{"LN_COBYLA"};   // "" : no local phase
   int starts{3};                    // independent seeded starts (start 0 from `start`, the rest spread)
@@ -69,6 +69,7 @@ struct SearchOptions {
   int abandon_after{-1};     // a start whose first this many evaluations all failed ends (0: never; -1: dimension + 2)
   int max_evaluations{200};  // whole budget, all phases
   double global_share{0.6};  // fraction of the budget given to the global phases
+  double polish_share{0.3};  // fraction of the budget kept for the polishes after local starts
   double max_wall_time_s{600};  // s, whole budget (checked before every evaluation)
   int seed{1};                  // seeds the random starts and NLopt's own generator
   double constraint_tolerance{1e-9};
@@ -118,6 +119,12 @@ struct SearchOptions {
             "evaluation budget of all phases together (a limit of 10 million)");
     v.Field(
         "global_share", &global_share, Rule{0.0, 1.0, true, false}, "-", "fraction of the budget of the global phases");
+    v.Field("polish_share",
+            &polish_share,
+            Rule{0.0, 1.0, false, true},
+            "-",
+            "without a global algorithm: fraction of the budget kept from the local starts (and the screen) for the "
+            "polishes of the best points, which also get what the starts leave (0: only what they leave)");
     v.Field("max_wall_time_s", &max_wall_time_s, Positive(), "s", "wall-time budget (checked before each evaluation)");
     v.Field("seed", &seed, Closed(0, 2147483647), "-", "seed of the random starts and of NLopt's generator");
     v.Field("local_initial_step",
