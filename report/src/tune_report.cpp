@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "auv/config_io.hpp"
+#include "auv/io/field_io.hpp"
 #include "auv/io/hash.hpp"
 #include "auv/report/stamp.hpp"
 
@@ -37,16 +38,9 @@ Json ValueJson(const tuner::PointValue& v) {
 }
 
 Json SearchJson(const TuneJob& job, const TuneResult& r) {
-  Json s = Json::Object();
-  s["global"] = Json(job.search.global);
-  s["local"] = Json(job.search.local);
-  s["starts"] = Json(job.search.starts);
-  s["seed"] = Json(job.search.seed);
-  s["max_evaluations"] = Json(job.search.max_evaluations);
-  s["global_share"] = Json(job.search.global_share);
-  s["start_points"] = Json(job.search.start_points);
-  s["polish_from"] = Json(job.search.polish_from);
-  s["max_wall_time_s"] = Json(job.search.max_wall_time_s);
+  // every option of the search (the job's and the defaults it left out), so the report alone
+  // reproduces it, then what the search did
+  Json s = io::ToJson(job.search);
   s["phases"] = Json(r.search.phases);
   s["termination"] = Json(r.search.termination);
   s["evaluations"] = Json(r.search.evaluations);
@@ -198,7 +192,8 @@ std::string TuneSummaryMarkdown(const TuneJob& job, const TuneResult& r) {
   for (std::size_t i = 0; i < r.search.phases.size(); ++i) md << (i ? "; " : "") << r.search.phases[i];
   md << ".\n- Seed " << job.search.seed << ", " << job.search.starts << " start(s); " << r.search.evaluations
      << " evaluations ("
-     << (r.search.best_index >= 0 ? "best at #" + std::to_string(r.search.best_index) : std::string("none beat the start"))
+     << (r.search.best_index >= 0 ? "best at #" + std::to_string(r.search.best_index)
+                                  : std::string("none beat the start"))
      << "); termination: " << r.search.termination << ".\n";
   md << "- Objective: " << AggregateName(job.objective.aggregate);
   if (job.objective.aggregate == Aggregate::kCvar) md << " (alpha " << job.objective.cvar_alpha << ")";

@@ -171,6 +171,46 @@ TEST(TuneCliTest, WithoutALocalPhaseTheGlobalPhasesSpendTheWholeBudget) {
   }
 }
 
+// the report's search object holds every search option, the defaults the job left out included:
+// given back to the job as its search, it reproduces the search to the bit
+TEST(TuneCliTest, TheReportsSearchOptionsReproduceTheSearch) {
+  json job = json::parse(Slurp(kJob));
+  const std::string dir = std::string(AUV_TEST_DATA) + "/tune/";
+  job["gains"] = dir + job["gains"].get<std::string>();
+  for (json& s : job["training"]["scenarios"]) s = dir + s.get<std::string>();
+  job["validation"]["generated"]["base"] = dir + "short_b.json";
+  const std::string d1 = FreshDir("options1"), d2 = FreshDir("options2");
+  ASSERT_EQ(RunAuvtune("tune " + Write("options1.json", job.dump()) + " -q --out " + d1).code, 0);
+  const json a = json::parse(Slurp(d1 + "/short_job.report.json"));
+  json options = a["search"];
+  for (const char* k : {"phases",
+                        "termination",
+                        "evaluations",
+                        "replayed_evaluations",
+                        "repeated_points",
+                        "threads",
+                        "ranks",
+                        "start_groups",
+                        "best_evaluation",
+                        "feasible"}) {
+    ASSERT_TRUE(options.contains(k)) << k;
+    options.erase(k);
+  }
+  for (const char* k : {"screen", "polish_share", "constraint_margin", "spread_initial_step", "local_initial_step"}) {
+    EXPECT_TRUE(options.contains(k)) << k;
+  }
+  EXPECT_GT(options.size(), job["search"].size());  // the defaults the job left out are there too
+  job["search"] = options;
+  ASSERT_EQ(RunAuvtune("tune " + Write("options2.json", job.dump()) + " -q --out " + d2).code, 0);
+  const json b = json::parse(Slurp(d2 + "/short_job.report.json"));
+  json da = Deterministic(a), db = Deterministic(b);
+  EXPECT_NE(da["config_hash"], db["config_hash"]);  // the job's text differs; the search does not
+  da.erase("config_hash");
+  db.erase("config_hash");
+  EXPECT_EQ(da, db);
+  EXPECT_EQ(a["search"], b["search"]);
+}
+
 TEST(TuneCliTest, BadJobExitsTwoWithThePathAndWritesNothing) {
   const std::string d = FreshDir("bad");
   const std::string dir = std::string(AUV_TEST_DATA) + "/tune/";
