@@ -25,6 +25,16 @@ std::string FreshDir(const std::string& name) {
   return d;
 }
 
+// the test job with its file names made absolute, to be edited and written elsewhere
+json TestJob() {
+  const std::string dir = std::string(AUV_TEST_DATA) + "/tune/";
+  json job = json::parse(Slurp(kJob));
+  job["gains"] = dir + job["gains"].get<std::string>();
+  for (json& s : job["training"]["scenarios"]) s = dir + s.get<std::string>();
+  job["validation"]["generated"]["base"] = dir + "short_b.json";
+  return job;
+}
+
 // the parts of a report that must not depend on threads or interruption (not wall time)
 json Deterministic(const json& report) {
   return {{"best_parameters", report["best_parameters"]},
@@ -150,11 +160,7 @@ TEST(TuneCliTest, StopAfterZeroStopsBeforeTheFirstEvaluation) {
 }
 
 TEST(TuneCliTest, WithoutALocalPhaseTheGlobalPhasesSpendTheWholeBudget) {
-  json job = json::parse(Slurp(kJob));
-  const std::string dir = std::string(AUV_TEST_DATA) + "/tune/";
-  job["gains"] = dir + job["gains"].get<std::string>();
-  for (json& s : job["training"]["scenarios"]) s = dir + s.get<std::string>();
-  job["validation"]["generated"]["base"] = dir + "short_b.json";
+  json job = TestJob();
   job["search"]["local"] = "";
   job["search"]["global_share"] = 0.5;  // ignored: there is no local phase to give the rest to
   const std::string d = FreshDir("nolocal");
@@ -174,11 +180,7 @@ TEST(TuneCliTest, WithoutALocalPhaseTheGlobalPhasesSpendTheWholeBudget) {
 // the report's search object holds every search option, the defaults the job left out included:
 // given back to the job as its search, it reproduces the search to the bit
 TEST(TuneCliTest, TheReportsSearchOptionsReproduceTheSearch) {
-  json job = json::parse(Slurp(kJob));
-  const std::string dir = std::string(AUV_TEST_DATA) + "/tune/";
-  job["gains"] = dir + job["gains"].get<std::string>();
-  for (json& s : job["training"]["scenarios"]) s = dir + s.get<std::string>();
-  job["validation"]["generated"]["base"] = dir + "short_b.json";
+  json job = TestJob();
   const std::string d1 = FreshDir("options1"), d2 = FreshDir("options2");
   ASSERT_EQ(RunAuvtune("tune " + Write("options1.json", job.dump()) + " -q --out " + d1).code, 0);
   const json a = json::parse(Slurp(d1 + "/short_job.report.json"));
@@ -213,11 +215,7 @@ TEST(TuneCliTest, TheReportsSearchOptionsReproduceTheSearch) {
 
 TEST(TuneCliTest, BadJobExitsTwoWithThePathAndWritesNothing) {
   const std::string d = FreshDir("bad");
-  const std::string dir = std::string(AUV_TEST_DATA) + "/tune/";
-  json job = json::parse(Slurp(kJob));
-  job["gains"] = dir + job["gains"].get<std::string>();
-  for (json& s : job["training"]["scenarios"]) s = dir + s.get<std::string>();
-  job["validation"]["generated"]["base"] = dir + "short_b.json";
+  json job = TestJob();
   ASSERT_EQ(RunAuvtune("tune " + Write("good_job.json", job.dump()) + " -q --stop-after 1 --out " + d).code, 130);
   fs::remove_all(d);
   fs::create_directories(d);
