@@ -1,13 +1,15 @@
 #include "auv/campaign/campaign_run.hpp"
 
+#include <chrono>
 #include <cstdlib>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "auv/config_io.hpp"
 #include "auv/io/hash.hpp"
@@ -36,10 +38,21 @@ long FaultRun() {
   return run;
 }
 
+// for the tests of a killed job: AUVTUNE_HOLD_RUN=N makes run N wait until the process is killed,
+// so the rows file stops short of it at a known place however fast the machine is (-1: none)
+long HoldRun() {
+  static const long run = [] {
+    const char* v = std::getenv("AUVTUNE_HOLD_RUN");
+    return v ? std::strtol(v, nullptr, 10) : -1L;
+  }();
+  return run;
+}
+
 }  // namespace
 
 Row RunOne(const Campaign& c, long run) {
   if (run == FaultRun()) throw std::runtime_error("run " + std::to_string(run) + " failed (AUVTUNE_FAULT_RUN)");
+  while (run == HoldRun()) std::this_thread::sleep_for(std::chrono::seconds(1));
   Row r = Indices(c, run);
   const Entry& e = c.entries[static_cast<std::size_t>(r.entry)];
   const Scenario& sc = c.scenarios[static_cast<std::size_t>(r.scenario)].scenario;
@@ -120,7 +133,10 @@ std::vector<Row> ReadRows(const Campaign& c, const std::string& path, std::size_
   return ParseRows(c, ss.str(), path, valid_bytes);
 }
 
-std::vector<Row> ParseRows(const Campaign& c, const std::string& text, const std::string& path, std::size_t* valid_bytes) {
+std::vector<Row> ParseRows(const Campaign& c,
+                           const std::string& text,
+                           const std::string& path,
+                           std::size_t* valid_bytes) {
   const std::string preamble = RowsPreamble(c);
   if (text.compare(0, preamble.size(), preamble) != 0) {
     throw ConfigError(path,

@@ -6,12 +6,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "app/cli_util.hpp"
 #include "test_dir.hpp"
@@ -258,9 +258,12 @@ TEST(CampaignMpiTest, ACampaignWhoseMpirunIsKilledResumesToTheSameRowsAndSummary
   const std::string full = FreshDir("mpi_full"), cut = FreshDir("mpi_cut");
   ASSERT_EQ(RunAuvtune("campaign " + longer + " -q --jobs 1 --out " + full).code, 0);
   const std::string run = kMpirun + "2 " + AUVTUNE_EXE + " campaign " + longer + " -q --jobs 1 --out " + cut;
-  ASSERT_TRUE(KillWhenRows(run, cut + "/longer.rows.csv", 20)) << "the campaign ended before the kill";
+  // run 40 waits until the kill, so the kill lands before the end however fast the machine is
+  ASSERT_TRUE(KillWhenRows("env AUVTUNE_HOLD_RUN=40 " + run, cut + "/longer.rows.csv", 20))
+      << "the campaign ended before the kill";
   const std::size_t kept = RowCount(cut + "/longer.rows.csv");
-  EXPECT_LT(kept, 120u);
+  EXPECT_GE(kept, 20u);
+  EXPECT_LE(kept, 40u);                            // the rows are written in run order: none past the held run
   EXPECT_FALSE(fs::exists(cut + "/longer.json"));  // no summary of a campaign that did not finish
   const Result r = RunShell(run + " --resume");
   ASSERT_EQ(r.code, 0) << r.out;
@@ -304,9 +307,10 @@ TEST(CampaignMpiTest, AKilledRankEndsTheJobWithoutASummary) {
   const std::string d = FreshDir("mpi_rank_killed");
   const std::string rows = d + "/longer.rows.csv";
   const std::string pidfile = d + "/mpirun.pid";
-  RunShell("(sh -c 'echo $$ > " + pidfile + "; exec " + kMpirun + "2 " + AUVTUNE_EXE + " campaign " + longer +
-           " -q --jobs 1 --out " + d + "' > " + d + "/out.txt 2>&1; echo $? > " + d + "/rc.tmp; mv " + d + "/rc.tmp " +
-           d + "/rc) > /dev/null 2>&1 &");
+  // run 40 waits until the job ends, so the kill lands before the end however fast the machine is
+  RunShell("(sh -c 'echo $$ > " + pidfile + "; exec env AUVTUNE_HOLD_RUN=40 " + kMpirun + "2 " + AUVTUNE_EXE +
+           " campaign " + longer + " -q --jobs 1 --out " + d + "' > " + d + "/out.txt 2>&1; echo $? > " + d +
+           "/rc.tmp; mv " + d + "/rc.tmp " + d + "/rc) > /dev/null 2>&1 &");
   for (int i = 0; i < 60000 && !(fs::exists(rows) && RowCount(rows) >= 10); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
@@ -325,7 +329,7 @@ TEST(CampaignMpiTest, AKilledRankEndsTheJobWithoutASummary) {
   RunShell("sleep 0.1");
   EXPECT_NE(Lines(Slurp(d + "/rc")).at(0), "0") << Slurp(d + "/out.txt");
   EXPECT_FALSE(fs::exists(d + "/longer.json"));
-  EXPECT_LT(RowCount(rows), 120u);
+  EXPECT_LE(RowCount(rows), 40u);
 }
 #endif
 

@@ -24,7 +24,8 @@ struct Row {
 
 /// Simulates run `run` of the campaign (deterministic: it depends on nothing else). Throws when
 /// the run cannot be made (for the tests of failure handling, also when the environment variable
-/// AUVTUNE_FAULT_RUN names it).
+/// AUVTUNE_FAULT_RUN names it). For the tests of a killed job, the run AUVTUNE_HOLD_RUN names
+/// waits until the process is killed.
 Row RunOne(const Campaign& c, long run);
 
 /// Hands rows on in run order: a row that finishes ahead of an earlier one waits here. Not
@@ -49,7 +50,7 @@ class RowsInOrder {
 };
 
 struct RunOptions {
-  int jobs{0};                                   // threads (0: one per core)
+  int jobs{0};                                          // threads (0: one per core)
   std::function<void(long done, long total)> progress;  // after each row, may be empty
 };
 /// Runs [first, c.runs()) on the threads, handing each row to `sink` in run order (from one thread
@@ -66,7 +67,10 @@ std::string FormatRow(const Campaign& c, const Row& r);
 /// belongs to another campaign or holds a line that is not a row of this one.
 std::vector<Row> ReadRows(const Campaign& c, const std::string& path, std::size_t* valid_bytes);
 /// The same, from the file's text (`path` names it in messages).
-std::vector<Row> ParseRows(const Campaign& c, const std::string& text, const std::string& path, std::size_t* valid_bytes);
+std::vector<Row> ParseRows(const Campaign& c,
+                           const std::string& text,
+                           const std::string& path,
+                           std::size_t* valid_bytes);
 
 /// The scenario parameters of the rows file, by scenario: current speed and direction, nominal
 /// factor, initial position.
