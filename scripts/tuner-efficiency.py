@@ -38,6 +38,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # Search configurations (the job's "search" object, seed and budget set per run). "today" is the
 # search the shipped jobs used before this benchmark; "default" is what `tune` now uses when a job
 # names no search (tuner/include/auv/tuner/optimizer.hpp, SearchOptions).
+# the search the polish variants below start from (the default of `tune` before polish_share)
+_SPREAD25_MARGIN = {"global": "", "local": "LN_COBYLA", "starts": 3, "start_points": "lds", "abandon_after": -1,
+                    "spread_initial_step": 0.25, "screen": 24, "constraint_margin": 0.01}
+
 SEARCHES = {
     "today": {"global": "GN_ISRES", "local": "LN_COBYLA", "starts": 2, "global_share": 0.6},
     "isres4_lds_polish3": {"global": "GN_ISRES", "local": "LN_COBYLA", "starts": 4, "start_points": "lds",
@@ -79,19 +83,11 @@ SEARCHES = {
                                      "constraint_margin": 0.01},
     "cobyla3_screen_margin": {"global": "", "local": "LN_COBYLA", "starts": 3, "start_points": "lds",
                               "abandon_after": -1, "screen": 24, "constraint_margin": 0.01},
-    "cobyla3_screen_spread25_margin": {"global": "", "local": "LN_COBYLA", "starts": 3, "start_points": "lds",
-                                       "abandon_after": -1, "spread_initial_step": 0.25, "screen": 24,
-                                       "constraint_margin": 0.01},
+    "cobyla3_screen_spread25_margin": _SPREAD25_MARGIN,
     # the search above, keeping 30 % or 50 % of the budget for the polish of the best point (the
     # starts had spent it all, and start 0 was still improving when its share ran out)
-    "cobyla3_screen_spread25_margin_polish30": {"global": "", "local": "LN_COBYLA", "starts": 3,
-                                                "start_points": "lds", "abandon_after": -1,
-                                                "spread_initial_step": 0.25, "screen": 24,
-                                                "constraint_margin": 0.01, "polish_share": 0.3},
-    "cobyla3_screen_spread25_margin_polish50": {"global": "", "local": "LN_COBYLA", "starts": 3,
-                                                "start_points": "lds", "abandon_after": -1,
-                                                "spread_initial_step": 0.25, "screen": 24,
-                                                "constraint_margin": 0.01, "polish_share": 0.5},
+    "cobyla3_screen_spread25_margin_polish30": {**_SPREAD25_MARGIN, "polish_share": 0.3},
+    "cobyla3_screen_spread25_margin_polish50": {**_SPREAD25_MARGIN, "polish_share": 0.5},
     # the default of `tune` (SearchOptions): the fields a job may leave out (in the 8-parameter
     # shipped jobs, cobyla3_screen_spread25_margin)
     "default": {},

@@ -28,23 +28,23 @@ Row Indices(const Campaign& c, long run) {
   return r;
 }
 
+// the run an environment variable names, for the tests (-1: none, or the variable is unset)
+long RunNamedBy(const char* variable) {
+  const char* v = std::getenv(variable);
+  return v ? std::strtol(v, nullptr, 10) : -1L;
+}
+
 // fault injection for the tests of failure handling: AUVTUNE_FAULT_RUN=N makes run N fail as a
-// bad scenario would, on whichever rank or thread reaches it (-1: none)
+// bad scenario would, on whichever rank or thread reaches it
 long FaultRun() {
-  static const long run = [] {
-    const char* v = std::getenv("AUVTUNE_FAULT_RUN");
-    return v ? std::strtol(v, nullptr, 10) : -1L;
-  }();
+  static const long run = RunNamedBy("AUVTUNE_FAULT_RUN");
   return run;
 }
 
 // for the tests of a killed job: AUVTUNE_HOLD_RUN=N makes run N wait until the process is killed,
-// so the rows file stops short of it at a known place however fast the machine is (-1: none)
+// so the rows file stops short of it at a known place however fast the machine is
 long HoldRun() {
-  static const long run = [] {
-    const char* v = std::getenv("AUVTUNE_HOLD_RUN");
-    return v ? std::strtol(v, nullptr, 10) : -1L;
-  }();
+  static const long run = RunNamedBy("AUVTUNE_HOLD_RUN");
   return run;
 }
 
