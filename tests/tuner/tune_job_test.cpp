@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -90,6 +91,43 @@ TEST(TuneJobTest, GeneratedSetsAreSeededAndDrawInsideTheirRanges) {
   }
   j["validation"]["generated"]["seed"] = 6;
   EXPECT_NE(Parse(j).validation[0].scenario.current.speed, a.validation[0].scenario.current.speed);
+}
+
+// a Latin hypercube: each of the count equal slices of every range holds exactly one draw
+TEST(TuneJobTest, StratifiedDrawsPutOneDrawInEachSliceOfEveryRange) {
+  json j = GoodJob();
+  j["validation"]["generated"]["count"] = 7;
+  j["validation"]["generated"]["nominal_factor"] = {1.0, 1.4};
+  const TuneJob uniform = Parse(j);
+  j["validation"]["generated"]["draws"] = "stratified";
+  const TuneJob a = Parse(j), b = Parse(j);
+  const int n = 7;
+  std::set<int> speed_slices, beta_slices, factor_slices;
+  for (std::size_t i = 0; i < a.validation.size(); ++i) {
+    const Scenario& s = a.validation[i].scenario;
+    speed_slices.insert(static_cast<int>(std::floor((s.current.speed - 0.1) / 0.5 * n)));
+    beta_slices.insert(static_cast<int>(std::floor(s.current.beta_deg / 360.0 * n)));
+    factor_slices.insert(static_cast<int>(std::floor((s.nominal.factor - 1.0) / 0.4 * n)));
+    EXPECT_EQ(s.current.speed, b.validation[i].scenario.current.speed);              // seeded
+    EXPECT_EQ(s.initial.position, uniform.validation[i].scenario.initial.position);  // the jitter draws unchanged
+  }
+  for (const std::set<int>* slices : {&speed_slices, &beta_slices, &factor_slices}) {
+    ASSERT_EQ(slices->size(), 7u);
+    EXPECT_EQ(*slices->begin(), 0);
+    EXPECT_EQ(*slices->rbegin(), n - 1);
+  }
+  // the ranges' slices are permuted independently: the speed order is not the direction order
+  std::vector<std::size_t> by_speed(7), by_beta(7);
+  for (std::size_t i = 0; i < 7; ++i) by_speed[i] = by_beta[i] = i;
+  std::sort(by_speed.begin(), by_speed.end(), [&](std::size_t x, std::size_t y) {
+    return a.validation[x].scenario.current.speed < a.validation[y].scenario.current.speed;
+  });
+  std::sort(by_beta.begin(), by_beta.end(), [&](std::size_t x, std::size_t y) {
+    return a.validation[x].scenario.current.beta_deg < a.validation[y].scenario.current.beta_deg;
+  });
+  EXPECT_NE(by_speed, by_beta);
+  j["validation"]["generated"]["draws"] = "sobol";
+  ExpectRejected(j, "/validation/generated/draws", "sobol");
 }
 
 TEST(TuneJobTest, RejectsAnUnknownParameterName) {
@@ -222,7 +260,7 @@ TEST(TuneJobTest, GeneratorsCanDrawSensorSeedsAndPlantsWithoutChangingTheOtherDr
     masses.insert(b.vehicle.m11);
   }
   EXPECT_EQ(seeds.size(), 6u);
-  EXPECT_EQ(masses.size(), 2u);  // both plants drawn
+  EXPECT_EQ(masses.size(), 2u);                                                                     // both plants drawn
   EXPECT_EQ(Parse(j).training[4].scenario.sensors.seed, varied.training[4].scenario.sensors.seed);  // seeded
   // the paper scenario has no sensors to seed; a missing plant file is named
   json bad = GoodJob();
@@ -283,7 +321,8 @@ TEST(TuneObjectiveTest, ADivergedRunScoresAFinitePenaltyWorseThanAnyCompletedRun
 // runs on that set, not with the training start runs it does not match
 TEST(TuneObjectiveTest, RelativeConstraintsOnAnotherSetUseThatSetsStartRuns) {
   json j = GoodJob();
-  j["constraints"] = json::array({{{"metric", "L2_tau23"}, {"max", 1.0}, {"over", "worst"}, {"relative_to_start", true}}});
+  j["constraints"] =
+      json::array({{{"metric", "L2_tau23"}, {"max", 1.0}, {"over", "worst"}, {"relative_to_start", true}}});
   const TuneJob job = Parse(j);
   std::vector<ScenarioRun> training(2);
   for (ScenarioRun& r : training) {

@@ -1,6 +1,7 @@
 #include "auv/tuner/tune_job.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <filesystem>
@@ -128,6 +129,24 @@ std::vector<JobScenario> Generate(const GeneratorSpec& g, const Location& at, co
   std::mt19937_64 rng(static_cast<std::uint64_t>(g.seed));
   // sensor seeds and plants from a stream of their own, so that a generator keeps its other draws
   std::mt19937_64 extra(static_cast<std::uint64_t>(g.seed) ^ 0x9E3779B97F4A7C15ull);
+  // stratified: draw k of a range lies in its slice slot[k] of count (a seeded permutation per range,
+  // from a stream of its own, so that the draws consume the main stream exactly as uniform ones do)
+  std::array<std::vector<int>, 3> slot;
+  std::mt19937_64 strata(static_cast<std::uint64_t>(g.seed) ^ 0xD1B54A32D192ED03ull);
+  for (std::vector<int>& p : slot) {
+    p.resize(static_cast<std::size_t>(g.count));
+    for (int k = 0; k < g.count; ++k) p[static_cast<std::size_t>(k)] = k;
+    for (int k = g.count - 1; k > 0; --k) {  // Fisher-Yates with the portable Uniform01
+      const int i = std::min(k, static_cast<int>(Uniform01(&strata) * (k + 1)));
+      std::swap(p[static_cast<std::size_t>(k)], p[static_cast<std::size_t>(i)]);
+    }
+  }
+  const bool stratified = g.draws == GeneratorSpec::Draws::kStratified;
+  const auto draw = [&](int range, int k, const std::pair<double, double>& r) {
+    if (!stratified) return Draw(&rng, r.first, r.second);
+    const double u = (slot[static_cast<std::size_t>(range)][static_cast<std::size_t>(k)] + Uniform01(&rng)) / g.count;
+    return r.first + (r.second - r.first) * std::min(u, 1.0);
+  };
   std::vector<JobScenario> out;
   for (int k = 0; k < g.count; ++k) {
     JobScenario js{base, ""};
@@ -135,9 +154,9 @@ std::vector<JobScenario> Generate(const GeneratorSpec& g, const Location& at, co
     if (g.current_kind != GeneratorSpec::Kind::kBase) {
       s.current.kind = static_cast<CurrentParams::Kind>(static_cast<int>(g.current_kind) - 1);
     }
-    s.current.speed = Draw(&rng, speed.first, speed.second);
-    s.current.beta_deg = Draw(&rng, beta.first, beta.second);
-    s.nominal.factor = Draw(&rng, factor.first, factor.second);
+    s.current.speed = draw(0, k, speed);
+    s.current.beta_deg = draw(1, k, beta);
+    s.nominal.factor = draw(2, k, factor);
     if (has_nominal_vehicle) {
       s.nominal.explicit_vehicle = true;
       s.nominal.vehicle = nominal_vehicle;

@@ -52,11 +52,16 @@ struct ParameterSpec {
 struct GeneratorSpec {
   enum class Kind { kBase, kNone, kConstant, kCosine };
   static constexpr std::array<const char*, 4> kKindNames{"base", "none", "constant", "cosine"};
+  /// uniform: each range drawn independently; stratified: a Latin hypercube, each of the count
+  /// equal slices of every range holding exactly one draw (a small set spans its ranges)
+  enum class Draws { kUniform, kStratified };
+  static constexpr std::array<const char*, 2> kDrawsNames{"uniform", "stratified"};
   static constexpr int kMaxCount = 100000;
 
   std::string base;  // scenario file or embedded name
   int count{8};
   int seed{1};
+  Draws draws{Draws::kUniform};
   Kind current_kind{Kind::kBase};
   Eigen::Vector2d current_speed{NAN, NAN};          // m/s, [lo, hi]; unset: the base's speed
   Eigen::Vector2d current_beta_deg{NAN, NAN};       // deg, [lo, hi]; unset: the base's direction
@@ -64,19 +69,24 @@ struct GeneratorSpec {
   std::string nominal_vehicle;                      // a vehicle file the controllers believe (e.g. a fitted one)
   Eigen::Vector3d initial_offset_m{0.0, 0.0, 0.0};  // m, added to the base's initial position
   Eigen::Vector2d initial_jitter_m{0.0, 0.0};       // m, [0, j]: uniform in [-j, j] on x and y
-  bool sensor_seeds{false};                          // each draw its own sensor-noise seed
-  std::vector<std::string> vehicles;                 // plants, one drawn uniformly per draw
+  bool sensor_seeds{false};                         // each draw its own sensor-noise seed
+  std::vector<std::string> vehicles;                // plants, one drawn uniformly per draw
 
   void VisitFields(FieldVisitor& v) {
     v.Text("base", &base, "the scenario varied (file, relative to the job, or embedded name)", Presence::kRequired);
     v.Field("count", &count, Closed(1, kMaxCount), "-", "scenarios drawn (a limit of 100000 per generator)");
     v.Field("seed", &seed, Closed(0, 2147483647), "-", "seed of the draws (std::mt19937_64)");
+    v.Choice("draws",
+             &draws,
+             kDrawsNames,
+             "how the ranges are sampled (uniform: independently; stratified: a Latin hypercube over current_speed, "
+             "current_beta_deg and nominal_factor, one draw in each of count equal slices of each range)");
     v.Choice("current_kind", &current_kind, kKindNames, "current model of the draws (base: the base's)");
     v.Field("current_speed",
             &current_speed,
             OrUnset(NonNegative()),
             "m/s",
-            "[lo, hi] of V_max (cosine) or the constant speed, drawn uniformly (unset: the base's)");
+            "[lo, hi] of V_max (cosine) or the constant speed (unset: the base's)");
     v.Field("current_beta_deg",
             &current_beta_deg,
             OrUnset(Closed(-360.0, 360.0)),
