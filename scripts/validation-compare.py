@@ -25,6 +25,9 @@ def summary(report):
         "training": s["training"]["objective"],
         "validation": s["validation"]["objective"],
         "validation_constraint": max(s["validation"]["constraints"], default=float("nan")),
+        "diverged": sum(1 for v in report["validation"] if v["tuned"]["diverged"]),
+        "held_out": len(report["validation"]),
+        "training_set": [t.get("origin", t["scenario"]) for t in report["training"]],
     }
 
 
@@ -50,15 +53,19 @@ def main():
         f"Regenerate: `scripts/tune-all.sh && scripts/validation-compare.py --base {args.base}`",
         "",
         f"Objectives of the tuned gains (lower is better); the validation constraint is the largest of the "
-        f"job's constraints on the validation set (met at <= 0). \"before\": results/tuned/ at {args.base}.",
+        f"job's constraints on the validation set (met at <= 0); diverged: held-out scenarios on which the tuned "
+        f"gains diverged. \"before\": results/tuned/ at {args.base}. A job marked * trains on another set than "
+        f"it did then (its training objectives are not comparable; its held-out set is the same).",
         "",
-        "| job | training before | training now | validation before | validation now | validation constraint before "
-        "| now |",
-        "|---|---:|---:|---:|---:|---:|---:|",
+        "| job | training before | training now | validation before | validation now | diverged before | now "
+        "| validation constraint before | now |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for name, b, n in rows:
-        lines.append(f"| {name} | {b['training']:.4g} | {n['training']:.4g} | {b['validation']:.4g} | "
-                     f"{n['validation']:.4g} | {b['validation_constraint']:.3g} | {n['validation_constraint']:.3g} |")
+        mark = " *" if b["training_set"] != n["training_set"] else ""
+        lines.append(f"| {name}{mark} | {b['training']:.4g} | {n['training']:.4g} | {b['validation']:.4g} | "
+                     f"{n['validation']:.4g} | {b['diverged']} of {b['held_out']} | {n['diverged']} of {n['held_out']} "
+                     f"| {b['validation_constraint']:.3g} | {n['validation_constraint']:.3g} |")
     tmp = args.out + ".tmp"
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
     with open(tmp, "w") as f:
