@@ -131,9 +131,11 @@ std::vector<JobScenario> Generate(const GeneratorSpec& g, const Location& at, co
   std::mt19937_64 extra(static_cast<std::uint64_t>(g.seed) ^ 0x9E3779B97F4A7C15ull);
   // stratified: draw k of a range lies in its slice slot[k] of count (a seeded permutation per range,
   // from a stream of its own, so that the draws consume the main stream exactly as uniform ones do)
+  const bool stratified = g.draws == GeneratorSpec::Draws::kStratified;
   std::array<std::vector<int>, 3> slot;
   std::mt19937_64 strata(static_cast<std::uint64_t>(g.seed) ^ 0xD1B54A32D192ED03ull);
   for (std::vector<int>& p : slot) {
+    if (!stratified) continue;
     p.resize(static_cast<std::size_t>(g.count));
     for (int k = 0; k < g.count; ++k) p[static_cast<std::size_t>(k)] = k;
     for (int k = g.count - 1; k > 0; --k) {  // Fisher-Yates with the portable Uniform01
@@ -141,7 +143,6 @@ std::vector<JobScenario> Generate(const GeneratorSpec& g, const Location& at, co
       std::swap(p[static_cast<std::size_t>(k)], p[static_cast<std::size_t>(i)]);
     }
   }
-  const bool stratified = g.draws == GeneratorSpec::Draws::kStratified;
   const auto draw = [&](int range, int k, const std::pair<double, double>& r) {
     if (!stratified) return Draw(&rng, r.first, r.second);
     const double u = (slot[static_cast<std::size_t>(range)][static_cast<std::size_t>(k)] + Uniform01(&rng)) / g.count;
