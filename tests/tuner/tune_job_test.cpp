@@ -98,6 +98,7 @@ TEST(TuneJobTest, StratifiedDrawsPutOneDrawInEachSliceOfEveryRange) {
   json j = GoodJob();
   j["validation"]["generated"]["count"] = 7;
   j["validation"]["generated"]["nominal_factor"] = {1.0, 1.4};
+  j["validation"]["generated"]["initial_jitter_m"] = {0.0, 3.0};
   const TuneJob uniform = Parse(j);
   j["validation"]["generated"]["draws"] = "stratified";
   const TuneJob a = Parse(j), b = Parse(j);
