@@ -91,13 +91,17 @@ SEARCHES = {
     # the default of `tune` (SearchOptions): the fields a job may leave out (in the 8-parameter
     # shipped jobs, cobyla3_screen_spread25_margin)
     "default": {},
+    # the default with one change each, on the jobs where most evaluations break the effort bound
+    # (ppc_equal, dcarc_fitted_tuned): steps kept 3 % inside the bound, or polishes from the best two points
+    "default_margin3": {"constraint_margin": 0.03},
+    "default_polish2": {"polish_from": 2},
 }
 
 
 # every field the searches above leave out is given its value from before `tune`'s default changed,
 # so each keeps the meaning it had when it was measured
 for _name, _search in SEARCHES.items():
-    if _name != "default":
+    if not _name.startswith("default"):
         _search.setdefault("start_points", "random")
         _search.setdefault("abandon_after", 0)
         _search.setdefault("polish_from", 1)
