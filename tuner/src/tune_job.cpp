@@ -78,6 +78,17 @@ Scenario ReadScenarioRef(const Location& at, const std::string& base_dir, const 
 // uniform in [lo, hi] (Uniform01: the same on every platform)
 double Draw(std::mt19937_64* rng, double lo, double hi) { return lo + (hi - lo) * Uniform01(rng); }
 
+// 0, ..., n - 1 in a seeded order (Fisher-Yates with Uniform01: the same on every platform)
+std::vector<int> SeededPermutation(int n, std::mt19937_64* rng) {
+  std::vector<int> p(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) p[static_cast<std::size_t>(k)] = k;
+  for (int k = n - 1; k > 0; --k) {
+    const int i = std::min(k, static_cast<int>(Uniform01(rng) * (k + 1)));
+    std::swap(p[static_cast<std::size_t>(k)], p[static_cast<std::size_t>(i)]);
+  }
+  return p;
+}
+
 // [lo, hi] with lo <= hi, or the base's value when unset
 std::pair<double, double> RangeOr(const Location& at, const Eigen::Vector2d& r, double base) {
   if (std::isnan(r[0]) && std::isnan(r[1])) return {base, base};
@@ -132,21 +143,15 @@ std::vector<JobScenario> Generate(const GeneratorSpec& g, const Location& at, co
   // stratified: draw k of a range lies in its slice slot[k] of count (a seeded permutation per range,
   // from a stream of its own, so that the draws consume the main stream exactly as uniform ones do)
   const bool stratified = g.draws == GeneratorSpec::Draws::kStratified;
-  std::array<std::vector<int>, 3> slot;
+  std::array<std::vector<int>, 3> slot;  // speed, direction, factor; empty unless stratified
   std::mt19937_64 strata(static_cast<std::uint64_t>(g.seed) ^ 0xD1B54A32D192ED03ull);
-  for (std::vector<int>& p : slot) {
-    if (!stratified) continue;
-    p.resize(static_cast<std::size_t>(g.count));
-    for (int k = 0; k < g.count; ++k) p[static_cast<std::size_t>(k)] = k;
-    for (int k = g.count - 1; k > 0; --k) {  // Fisher-Yates with the portable Uniform01
-      const int i = std::min(k, static_cast<int>(Uniform01(&strata) * (k + 1)));
-      std::swap(p[static_cast<std::size_t>(k)], p[static_cast<std::size_t>(i)]);
-    }
+  if (stratified) {
+    for (std::vector<int>& p : slot) p = SeededPermutation(g.count, &strata);
   }
   const auto draw = [&](int range, int k, const std::pair<double, double>& r) {
     if (!stratified) return Draw(&rng, r.first, r.second);
     const double u = (slot[static_cast<std::size_t>(range)][static_cast<std::size_t>(k)] + Uniform01(&rng)) / g.count;
-    return r.first + (r.second - r.first) * std::min(u, 1.0);
+    return r.first + (r.second - r.first) * u;  // u <= 1: slot <= count - 1 and Uniform01 < 1
   };
   std::vector<JobScenario> out;
   for (int k = 0; k < g.count; ++k) {
