@@ -198,7 +198,12 @@ TEST(TuneCliTest, TheReportsSearchOptionsReproduceTheSearch) {
     ASSERT_TRUE(options.contains(k)) << k;
     options.erase(k);
   }
-  for (const char* k : {"screen", "polish_share", "constraint_margin", "spread_initial_step", "local_initial_step"}) {
+  for (const char* k : {"screen",
+                        "polish_share",
+                        "constraint_margin",
+                        "spread_initial_step",
+                        "local_initial_step",
+                        "worst_constraints"}) {
     EXPECT_TRUE(options.contains(k)) << k;
   }
   EXPECT_GT(options.size(), job["search"].size());  // the defaults the job left out are there too

@@ -195,6 +195,9 @@ TEST(TuneJobTest, RejectsAnUnknownAlgorithm) {
   j = GoodJob();
   j["search"]["local"] = "GN_CRS2_LM";
   ExpectRejected(j, "/search/local", "unknown local algorithm");
+  j = GoodJob();
+  j["search"]["worst_constraints"] = "max";
+  ExpectRejected(j, "/search/worst_constraints", "must be \"each\" or \"worst\"");
 }
 
 TEST(TuneJobTest, RejectsUnknownFieldsWrongTypesAndNonFiniteNumbers) {
@@ -316,6 +319,57 @@ TEST(TuneObjectiveTest, ADivergedRunScoresAFinitePenaltyWorseThanAnyCompletedRun
   EXPECT_DOUBLE_EQ(r[1].score, 100.0 * (1 - 0.5 * 0.25));
   EXPECT_TRUE(std::isfinite(v.objective));
   EXPECT_GT(v.constraints[0], 0.0);  // a diverged set violates every constraint
+}
+
+// a bound on the worst run is max_i m_i <= max: the search sees it as m_i <= max for each run
+// (search.worst_constraints "each", the default), the same feasible set, while Evaluate (reports,
+// tune --score) keeps the single worst value; a bound on the mean is never split
+TEST(TuneObjectiveTest, TheSearchSeesABoundOnTheWorstRunOncePerRunWithTheSameFeasibleSet) {
+  json j = GoodJob();
+  j["constraints"] = json::array({{{"metric", "L2_tau23"}, {"max", 35.0}, {"over", "worst"}},
+                                  {{"metric", "L2_tau23"}, {"max", 50.0}, {"over", "mean"}}});
+  j["never_diverge"] = "constraint";
+  const TuneJob job = Parse(j);
+  ASSERT_EQ(job.training.size(), 2u);
+  EXPECT_EQ(job.search.worst_constraints, "each");
+  EXPECT_EQ(job.ConstraintCount(), 3);
+  EXPECT_EQ(job.SearchConstraintCount(), 4);  // 2 runs + the mean bound + never-diverge
+  std::vector<ScenarioRun> runs(2);
+  for (ScenarioRun& r : runs) r.duration = r.t_end = 80;
+  runs[0].scenario = "a";
+  runs[1].scenario = "b";
+  const TuneObjective objective(job, 1, runs);
+  const double l2[][2] = {{30.0, 42.0}, {42.0, 30.0}, {30.0, 34.0}, {36.0, 36.0}};
+  for (const auto& pair : l2) {
+    std::vector<ScenarioRun> r = runs;
+    r[0].metrics.L2_tau23 = pair[0];
+    r[1].metrics.L2_tau23 = pair[1];
+    std::vector<ScenarioRun> r2 = r;
+    const PointValue stated = objective.Evaluate(&r);
+    const PointValue seen = objective.SearchValue(&r2);
+    ASSERT_EQ(seen.constraints.size(), 4u);
+    EXPECT_DOUBLE_EQ(seen.constraints[0], (pair[0] - 35.0) / 35.0);
+    EXPECT_DOUBLE_EQ(seen.constraints[1], (pair[1] - 35.0) / 35.0);
+    EXPECT_DOUBLE_EQ(std::max(seen.constraints[0], seen.constraints[1]), stated.constraints[0]);
+    EXPECT_DOUBLE_EQ(seen.constraints[2], stated.constraints[1]);  // the mean bound, as stated
+    EXPECT_DOUBLE_EQ(seen.constraints[3], stated.constraints[2]);  // never-diverge, last
+    EXPECT_EQ(seen.Violation() <= 1e-9, stated.Violation() <= 1e-9) << pair[0] << " " << pair[1];
+    EXPECT_EQ(seen.objective, stated.objective);
+  }
+  // a diverged run breaks every split bound
+  std::vector<ScenarioRun> failed = runs;
+  failed[1].outcome = Outcome::kNonFiniteState;
+  const PointValue v = objective.SearchValue(&failed);
+  EXPECT_EQ(v.constraints[0], job.objective.divergence_penalty);
+  EXPECT_EQ(v.constraints[1], job.objective.divergence_penalty);
+  // "worst": the search sees the constraints as stated
+  j["search"]["worst_constraints"] = "worst";
+  const TuneJob whole = Parse(j);
+  EXPECT_EQ(whole.SearchConstraintCount(), 3);
+  std::vector<ScenarioRun> r = runs, r2 = runs;
+  r[0].metrics.L2_tau23 = r2[0].metrics.L2_tau23 = 40.0;
+  const TuneObjective objective2(whole, 1, runs);
+  EXPECT_EQ(objective2.SearchValue(&r).constraints, objective2.Evaluate(&r2).constraints);
 }
 
 // a relative constraint on another set (the held-out validation) compares with the start gains'

@@ -67,10 +67,11 @@ std::vector<EvaluationRecord> ParseCheckpoint(const std::string& text,
       throw at.At("x").Error(std::to_string(e.x.size()) + " coordinates",
                              "must have one coordinate per parameter (" + std::to_string(job.parameters.size()) + ")");
     }
-    if (static_cast<int>(e.constraints.size()) != job.ConstraintCount()) {
+    if (static_cast<int>(e.constraints.size()) != job.SearchConstraintCount()) {
       throw at.At("constraints")
           .Error(std::to_string(e.constraints.size()) + " values",
-                 "must have one value per constraint (" + std::to_string(job.ConstraintCount()) + ")");
+                 "must have one value per constraint the search sees (" + std::to_string(job.SearchConstraintCount()) +
+                     ")");
     }
     EvaluationRecord r;
     r.index = static_cast<int>(i);

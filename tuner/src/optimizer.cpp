@@ -512,6 +512,9 @@ void SearchOptions::Validate() const {
   if (start_points != "random" && start_points != "lds") {
     throw ConfigError("", "/start_points", "\"" + start_points + "\"", "must be \"random\" or \"lds\"");
   }
+  if (worst_constraints != "each" && worst_constraints != "worst") {
+    throw ConfigError("", "/worst_constraints", "\"" + worst_constraints + "\"", "must be \"each\" or \"worst\"");
+  }
 }
 
 OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions& o, const SearchHooks& hooks) {

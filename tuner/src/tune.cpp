@@ -127,6 +127,14 @@ double TuneObjective::Score(const ScenarioRun& r) const {
 }
 
 PointValue TuneObjective::Evaluate(std::vector<ScenarioRun>* runs, const std::vector<ScenarioRun>* reference) const {
+  return Value(runs, reference, false);
+}
+
+PointValue TuneObjective::SearchValue(std::vector<ScenarioRun>* runs) const { return Value(runs, nullptr, true); }
+
+PointValue TuneObjective::Value(std::vector<ScenarioRun>* runs,
+                                const std::vector<ScenarioRun>* reference,
+                                bool split) const {
   const std::vector<ScenarioRun>& ref_runs = reference != nullptr ? *reference : start_runs_;
   std::vector<double> scores;
   int diverged = 0;
@@ -139,8 +147,10 @@ PointValue TuneObjective::Evaluate(std::vector<ScenarioRun>* runs, const std::ve
   v.objective = Aggregated(scores, job_.objective.aggregate, job_.objective.cvar_alpha);
   v.failed = diverged;
   for (const ConstraintSpec& c : job_.constraints) {
+    // a split constraint: (m_i - max) / max for each run i, whose max is the worst run's value
+    const bool each = split && job_.SplitForSearch(c);
     if (diverged > 0) {
-      v.constraints.push_back(job_.objective.divergence_penalty);
+      v.constraints.insert(v.constraints.end(), each ? runs->size() : 1, job_.objective.divergence_penalty);
       continue;
     }
     std::vector<double> m;
@@ -156,8 +166,14 @@ PointValue TuneObjective::Evaluate(std::vector<ScenarioRun>* runs, const std::ve
       }
       m.push_back(x);
     }
-    const double agg = Aggregated(m, c.over, job_.objective.cvar_alpha);
-    v.constraints.push_back(std::isfinite(agg) ? (agg - c.max) / c.max : job_.objective.divergence_penalty);
+    const auto bound = [&](double x) {
+      return std::isfinite(x) ? (x - c.max) / c.max : job_.objective.divergence_penalty;
+    };
+    if (each) {
+      for (const double x : m) v.constraints.push_back(bound(x));
+    } else {
+      v.constraints.push_back(bound(Aggregated(m, c.over, job_.objective.cvar_alpha)));
+    }
   }
   if (job_.never_diverge_constraint) {
     v.constraints.push_back(static_cast<double>(diverged) / static_cast<double>(runs->size()));
@@ -165,7 +181,11 @@ PointValue TuneObjective::Evaluate(std::vector<ScenarioRun>* runs, const std::ve
   return v;
 }
 
-PointValue TuneObjective::operator()(const std::vector<double>& unit_x) const { return AtValues(job_.Values(unit_x)); }
+PointValue TuneObjective::operator()(const std::vector<double>& unit_x) const {
+  const std::unique_ptr<Gains> gains = job_.GainsWith(job_.Values(unit_x));
+  last_runs_ = RunGains(job_, *gains, job_.training, threads_, runner_);
+  return SearchValue(&last_runs_);
+}
 
 PointValue TuneObjective::AtValues(const std::vector<double>& values) const {
   const std::unique_ptr<Gains> gains = job_.GainsWith(values);
@@ -221,10 +241,11 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
 
   OptimizationProblem problem;
   problem.dimension = static_cast<int>(job.parameters.size());
-  problem.constraint_count = job.ConstraintCount();
+  problem.constraint_count = job.SearchConstraintCount();
   // the metric constraints are normalised, (metric - max) / max: the margin is a fraction of the
-  // bound; the never-diverge constraint (the fraction of runs that diverged) has none
-  problem.constraint_margins.assign(job.constraints.size(), job.search.constraint_margin);
+  // bound; the never-diverge constraint (the fraction of runs that diverged, last) has none
+  problem.constraint_margins.assign(job.SearchConstraintCount() - (job.never_diverge_constraint ? 1 : 0),
+                                    job.search.constraint_margin);
   bool start_inside = true;  // the start's unit point maps back to the start gains exactly
   for (const TuneParameter& p : job.parameters) {
     problem.start.push_back(p.ToUnit(p.start));
@@ -233,7 +254,7 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
   problem.evaluate = [&objective](const std::vector<double>& x) { return objective(x); };
   // the start gains were simulated above: the search knows their value without evaluating them again
   std::vector<ScenarioRun> start_copy = start_runs;
-  if (start_inside) problem.known.emplace_back(problem.start, objective.Evaluate(&start_copy));
+  if (start_inside) problem.known.emplace_back(problem.start, objective.SearchValue(&start_copy));
   SearchHooks hooks;
   hooks.on_evaluation = [&](const EvaluationRecord& rec, const OptimizeResult& best) {
     const bool replayed = rec.replayed;

@@ -59,7 +59,8 @@ struct SearchOptions {
   // efficiency/ measures it against Optuna's TPE): a screen of 3 x dimension spread points, then
   // three COBYLA starts (from the given gains with small steps, from the two best screened points
   // with larger ones), each keeping the constraints 1 % inside their bounds, feasibility first,
-  // sharing 70 % of the budget; then a polish of the best point with the rest.
+  // sharing 70 % of the budget; then a polish of the best point with the rest. A tuning job's bound
+  // on its worst run reaches the algorithms as one bound per run (worst_constraints).
   std::string global{""};           // "" : no global phase (the starts are local phases)
   std::string local{"LN_COBYLA"};   // "" : no local phase
   int starts{3};                    // independent seeded starts (start 0 from `start`, the rest spread)
@@ -73,10 +74,11 @@ struct SearchOptions {
   double max_wall_time_s{600};  // s, whole budget (checked before every evaluation)
   int seed{1};                  // seeds the random starts and NLopt's own generator
   double constraint_tolerance{1e-9};
-  double constraint_margin{0.01};    // the algorithms keep each bounded metric this fraction inside its bound
-  double local_initial_step{0.1};    // in unit-cube coordinates
-  double spread_initial_step{0.25};  // of the local starts after the first (0: local_initial_step)
-  double local_xtol{1e-4};           // relative x tolerance of the local polish
+  double constraint_margin{0.01};         // the algorithms keep each bounded metric this fraction inside its bound
+  std::string worst_constraints{"each"};  // a tuning constraint on the worst run: "each" run's, or "worst" (the max)
+  double local_initial_step{0.1};         // in unit-cube coordinates
+  double spread_initial_step{0.25};       // of the local starts after the first (0: local_initial_step)
+  double local_xtol{1e-4};                // relative x tolerance of the local polish
 
   static constexpr int kMaxEvaluations = 10000000;
   static constexpr int kMaxStarts = 1000;
@@ -146,6 +148,11 @@ struct SearchOptions {
             "the algorithms are asked to keep each constrained metric this fraction of its bound inside it (a "
             "local phase following an active bound then steps on its feasible side); feasibility is still judged "
             "on the bound itself");
+    v.Text("worst_constraints",
+           &worst_constraints,
+           "how the algorithms see a tuning job's constraint on the worst of its runs: \"each\" (one constraint "
+           "per run: the same feasible set, without the kinks of the max) or \"worst\" (one constraint, the max); "
+           "reports and feasibility use the worst either way");
   }
 };
 

@@ -40,10 +40,8 @@ struct ScenarioRun {
 /// Runs `count` simulations, run(i, &(*runs)[i]) for every i (runs is sized by the caller), on
 /// `threads` threads. A distributed runner (MPI) runs a share of them on this process and gathers
 /// the others, as long as every process ends with every run.
-using ScenarioRunner = std::function<void(int count,
-                                          int threads,
-                                          const std::function<void(int, ScenarioRun*)>& run,
-                                          std::vector<ScenarioRun>* runs)>;
+using ScenarioRunner = std::function<void(
+    int count, int threads, const std::function<void(int, ScenarioRun*)>& run, std::vector<ScenarioRun>* runs)>;
 
 /// Simulates `gains` (of job.controller) on every scenario of `set`, on `threads` threads (through
 /// `runner` when given).
@@ -62,18 +60,24 @@ class TuneObjective {
                 std::vector<ScenarioRun> start_runs,
                 const ScenarioRunner* runner = nullptr);
   /// Runs the training set at the gains of `unit_x`; the runs are kept until the next call.
+  /// Returns the value the search sees (SearchValue).
   PointValue operator()(const std::vector<double>& unit_x) const;
-  /// The same at parameter values (in the parameters' units, inside their bounds).
+  /// The same at parameter values (in the parameters' units, inside their bounds), with the
+  /// job's constraints as stated (Evaluate).
   PointValue AtValues(const std::vector<double>& values) const;
   const std::vector<ScenarioRun>& last_runs() const { return last_runs_; }
   /// Scores runs in place and returns the objective and constraints they give. Relative
   /// constraints compare run i with run i of `reference`: the start gains' runs on the same set
   /// (default: the training start runs; a set they do not match scores the divergence penalty).
   PointValue Evaluate(std::vector<ScenarioRun>* runs, const std::vector<ScenarioRun>* reference = nullptr) const;
+  /// Evaluate on training runs, with each constraint the job splits for the search
+  /// (TuneJob::SplitForSearch) given once per run, in run order: job.SearchConstraintCount() values.
+  PointValue SearchValue(std::vector<ScenarioRun>* runs) const;
   const std::vector<double>& normalizers() const { return normalizers_; }
 
  private:
   double Score(const ScenarioRun& r) const;
+  PointValue Value(std::vector<ScenarioRun>* runs, const std::vector<ScenarioRun>* reference, bool split) const;
   const TuneJob& job_;
   int threads_;
   const ScenarioRunner* runner_;

@@ -241,8 +241,22 @@ struct TuneJob {
   int checkpoint_every{10};  // evaluations between checkpoints
   std::vector<ReferenceGains> references;
 
-  /// Number of NLopt inequality constraints (metric bounds, plus never-diverge when a constraint).
+  /// Number of constraints as the job states them (metric bounds, plus never-diverge when a
+  /// constraint): the values reports and `tune --score` give.
   int ConstraintCount() const { return static_cast<int>(constraints.size()) + (never_diverge_constraint ? 1 : 0); }
+  /// Whether the search sees constraint `c` once per training run: a bound on the worst run
+  /// (max_i m_i <= max) is the same feasible set as m_i <= max for every i, whose values are
+  /// smooth where the max has kinks (search.worst_constraints "each").
+  bool SplitForSearch(const ConstraintSpec& c) const {
+    return c.over == Aggregate::kWorst && search.worst_constraints == "each";
+  }
+  /// Number of NLopt inequality constraints: ConstraintCount(), each split constraint counted
+  /// once per training run.
+  int SearchConstraintCount() const {
+    int n = never_diverge_constraint ? 1 : 0;
+    for (const ConstraintSpec& c : constraints) n += SplitForSearch(c) ? static_cast<int>(training.size()) : 1;
+    return n;
+  }
   /// The starting gains with the parameters set to `values` (one per parameter).
   std::unique_ptr<Gains> GainsWith(const std::vector<double>& values) const;
   /// Parameter values at a unit-cube point.
