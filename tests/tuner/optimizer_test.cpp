@@ -390,6 +390,81 @@ TEST(OptimizerTest, TheDefaultSearchFindsTheKnownOptimumOfASyntheticTuningBeside
   }
 }
 
+// two effort bounds active at the optimum, as a gain search meets the effort limit on two of its
+// training runs: the bowl of SyntheticTuning under a1 . x <= b1 and a2 . x <= b2, stated as one
+// bound on the worst, max_k (a_k . x - b_k) / b_k <= 0, or as the two bounds themselves
+struct TwoBounds {
+  static constexpr int kN = SyntheticTuning::kN;
+  SyntheticTuning bowl;
+  double a[2][kN] = {{1, 1, 0.5, 1, 0.8, 1.2, 0.6, 1}, {0.3, 1.2, 1, 0.4, 1.1, 0.6, 1, 0.7}};
+  double b[2] = {3.0, 2.75};
+  // x* = c - W^-1 (l1 a1 + l2 a2) with both bounds active at (1 - margin) b_k; both l_k > 0
+  std::vector<double> Optimum(double margin, double* lambda) const {
+    double m[2][2] = {{0, 0}, {0, 0}}, r[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      for (int i = 0; i < kN; ++i) r[k] += a[k][i] * bowl.c[i];
+      r[k] -= (1 - margin) * b[k];
+      for (int j = 0; j < 2; ++j) {
+        for (int i = 0; i < kN; ++i) m[k][j] += a[k][i] * a[j][i] / bowl.w[i];
+      }
+    }
+    const double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    lambda[0] = (r[0] * m[1][1] - m[0][1] * r[1]) / det;
+    lambda[1] = (m[0][0] * r[1] - m[1][0] * r[0]) / det;
+    std::vector<double> x(kN);
+    for (int i = 0; i < kN; ++i) x[i] = bowl.c[i] - (lambda[0] * a[0][i] + lambda[1] * a[1][i]) / bowl.w[i];
+    return x;
+  }
+  OptimizationProblem Problem(bool each, double margin) const {
+    OptimizationProblem p;
+    p.dimension = kN;
+    p.constraint_count = each ? 2 : 1;
+    p.constraint_margins.assign(p.constraint_count, margin);
+    p.start = std::vector<double>(kN, 0.5);
+    p.evaluate = [this, each](const std::vector<double>& x) {
+      double g[2];
+      for (int k = 0; k < 2; ++k) {
+        g[k] = -b[k];
+        for (int i = 0; i < kN; ++i) g[k] += a[k][i] * x[i];
+        g[k] /= b[k];
+      }
+      return each ? PointValue{bowl.F(x), {g[0], g[1]}} : PointValue{bowl.F(x), {std::max(g[0], g[1])}};
+    };
+    return p;
+  }
+};
+
+// the same feasible set, stated two ways: the default search (at a shipped job's budget, 160)
+// given one bound per run lands between the optimum on the bounds and 1 % above the optimum on the
+// bounds tightened by its margin, for every seed, and never higher than given the max of the
+// bounds, whose kink where the two meet its linear models cannot follow (tune gives the search one
+// bound per run: worst_constraints "each")
+TEST(OptimizerTest, TwoActiveBoundsGivenSeparatelyReachTheOptimumTheirMaxHides) {
+  const TwoBounds t;
+  SearchOptions o;
+  o.max_evaluations = 160;
+  double lambda[2];
+  const std::vector<double> opt = t.Optimum(o.constraint_margin, lambda);
+  ASSERT_GT(lambda[0], 0.0);  // both bounds active
+  ASSERT_GT(lambda[1], 0.0);
+  for (const double xi : opt) ASSERT_TRUE(xi > 0 && xi < 1);
+  const double f_margin = t.bowl.F(opt);
+  const double f_bound = t.bowl.F(t.Optimum(0.0, lambda));  // the lowest feasible objective
+  double max_over_each = 0;
+  for (int seed : {1, 2, 3, 4, 5}) {
+    o.seed = seed;
+    const OptimizeResult each = Optimize(t.Problem(true, o.constraint_margin), o, {});
+    const OptimizeResult max = Optimize(t.Problem(false, o.constraint_margin), o, {});
+    ASSERT_TRUE(each.feasible) << seed;
+    ASSERT_TRUE(max.feasible) << seed;
+    EXPECT_GE(each.best.objective, f_bound * (1 - 1e-6)) << "seed " << seed;
+    EXPECT_LE(each.best.objective, 1.01 * f_margin) << "seed " << seed;
+    EXPECT_LE(each.best.objective, max.best.objective) << "seed " << seed;
+    max_over_each = std::max(max_over_each, max.best.objective / each.best.objective);
+  }
+  EXPECT_GT(max_over_each, 1.02) << "the max form did as well on every seed: the test shows nothing";
+}
+
 // the screen evaluates its spread points first (phase 0, each once, out of the budget); the starts
 // after the first begin at its best points, which they know without evaluating them again
 TEST(OptimizerTest, TheScreenEvaluatesSpreadPointsFirstAndTheStartsBeginAtItsBest) {
