@@ -91,13 +91,13 @@ SEARCHES = {
     # the default of `tune` (SearchOptions): the fields a job may leave out (in the 8-parameter
     # shipped jobs, cobyla3_screen_spread25_margin)
     "default": {},
-    # the default before worst_constraints "each": the algorithms saw a bound on the worst training
-    # run as one constraint, the max over the runs (the measured default until then)
-    "default_worst": {"worst_constraints": "worst"},
-    # that default with one change each, on the jobs where most evaluations break the effort bound
+    # the default with a bound on the worst training run given to the algorithms once per run (the
+    # same feasible set without the kinks of the max); measured on every job, not adopted
+    "default_each": {"worst_constraints": "each"},
+    # the default with one change each, on the jobs where most evaluations break the effort bound
     # (ppc_equal, dcarc_fitted_tuned): steps kept 3 % inside the bound, or polishes from the best two points
-    "default_margin3": {"worst_constraints": "worst", "constraint_margin": 0.03},
-    "default_polish2": {"worst_constraints": "worst", "polish_from": 2},
+    "default_margin3": {"constraint_margin": 0.03},
+    "default_polish2": {"polish_from": 2},
 }
 
 
@@ -112,7 +112,6 @@ for _name, _search in SEARCHES.items():
         _search.setdefault("constraint_margin", 0.0)
         _search.setdefault("spread_initial_step", 0.0)
         _search.setdefault("polish_share", 0.0)
-        _search.setdefault("worst_constraints", "worst")
 
 
 def shipped_jobs():

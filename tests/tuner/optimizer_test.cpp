@@ -437,8 +437,8 @@ struct TwoBounds {
 // the same feasible set, stated two ways: the default search (at a shipped job's budget, 160)
 // given one bound per run lands between the optimum on the bounds and 1 % above the optimum on the
 // bounds tightened by its margin, for every seed, and never higher than given the max of the
-// bounds, whose kink where the two meet its linear models cannot follow (tune gives the search one
-// bound per run: worst_constraints "each")
+// bounds, whose kink where the two meet its linear models cannot follow (worst_constraints "each"
+// gives tune's search one bound per run; on the shipped jobs it is not better: see the README)
 TEST(OptimizerTest, TwoActiveBoundsGivenSeparatelyReachTheOptimumTheirMaxHides) {
   const TwoBounds t;
   SearchOptions o;

@@ -321,17 +321,19 @@ TEST(TuneObjectiveTest, ADivergedRunScoresAFinitePenaltyWorseThanAnyCompletedRun
   EXPECT_GT(v.constraints[0], 0.0);  // a diverged set violates every constraint
 }
 
-// a bound on the worst run is max_i m_i <= max: the search sees it as m_i <= max for each run
-// (search.worst_constraints "each", the default), the same feasible set, while Evaluate (reports,
-// tune --score) keeps the single worst value; a bound on the mean is never split
+// a bound on the worst run is max_i m_i <= max: with search.worst_constraints "each" the search
+// sees it as m_i <= max for each run, the same feasible set, while Evaluate (reports, tune --score)
+// keeps the single worst value; a bound on the mean is never split
 TEST(TuneObjectiveTest, TheSearchSeesABoundOnTheWorstRunOncePerRunWithTheSameFeasibleSet) {
   json j = GoodJob();
   j["constraints"] = json::array({{{"metric", "L2_tau23"}, {"max", 35.0}, {"over", "worst"}},
                                   {{"metric", "L2_tau23"}, {"max", 50.0}, {"over", "mean"}}});
   j["never_diverge"] = "constraint";
+  EXPECT_EQ(Parse(j).search.worst_constraints, "worst");  // the default
+  EXPECT_EQ(Parse(j).SearchConstraintCount(), 3);
+  j["search"]["worst_constraints"] = "each";
   const TuneJob job = Parse(j);
   ASSERT_EQ(job.training.size(), 2u);
-  EXPECT_EQ(job.search.worst_constraints, "each");
   EXPECT_EQ(job.ConstraintCount(), 3);
   EXPECT_EQ(job.SearchConstraintCount(), 4);  // 2 runs + the mean bound + never-diverge
   std::vector<ScenarioRun> runs(2);
@@ -362,7 +364,7 @@ TEST(TuneObjectiveTest, TheSearchSeesABoundOnTheWorstRunOncePerRunWithTheSameFea
   const PointValue v = objective.SearchValue(&failed);
   EXPECT_EQ(v.constraints[0], job.objective.divergence_penalty);
   EXPECT_EQ(v.constraints[1], job.objective.divergence_penalty);
-  // "worst": the search sees the constraints as stated
+  // "worst" (the default): the search sees the constraints as stated
   j["search"]["worst_constraints"] = "worst";
   const TuneJob whole = Parse(j);
   EXPECT_EQ(whole.SearchConstraintCount(), 3);

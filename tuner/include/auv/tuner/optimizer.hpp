@@ -60,7 +60,8 @@ struct SearchOptions {
   // three COBYLA starts (from the given gains with small steps, from the two best screened points
   // with larger ones), each keeping the constraints 1 % inside their bounds, feasibility first,
   // sharing 70 % of the budget; then a polish of the best point with the rest. A tuning job's bound
-  // on its worst run reaches the algorithms as one bound per run (worst_constraints).
+  // on its worst run reaches the algorithms as that one bound (worst_constraints "each", one bound
+  // per run, was measured and not adopted: results/tuned/efficiency/each/).
   std::string global{""};           // "" : no global phase (the starts are local phases)
   std::string local{"LN_COBYLA"};   // "" : no local phase
   int starts{3};                    // independent seeded starts (start 0 from `start`, the rest spread)
@@ -75,7 +76,7 @@ struct SearchOptions {
   int seed{1};                  // seeds the random starts and NLopt's own generator
   double constraint_tolerance{1e-9};
   double constraint_margin{0.01};         // the algorithms keep each bounded metric this fraction inside its bound
-  std::string worst_constraints{"each"};  // a tuning constraint on the worst run: "each" run's, or "worst" (the max)
+  std::string worst_constraints{"worst"};  // a tuning constraint on the worst run: "worst" (the max), or "each" run's
   double local_initial_step{0.1};         // in unit-cube coordinates
   double spread_initial_step{0.25};       // of the local starts after the first (0: local_initial_step)
   double local_xtol{1e-4};                // relative x tolerance of the local polish

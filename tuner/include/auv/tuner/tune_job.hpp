@@ -244,9 +244,9 @@ struct TuneJob {
   /// Number of constraints as the job states them (metric bounds, plus never-diverge when a
   /// constraint): the values reports and `tune --score` give.
   int ConstraintCount() const { return static_cast<int>(constraints.size()) + (never_diverge_constraint ? 1 : 0); }
-  /// Whether the search sees constraint `c` once per training run: a bound on the worst run
-  /// (max_i m_i <= max) is the same feasible set as m_i <= max for every i, whose values are
-  /// smooth where the max has kinks (search.worst_constraints "each").
+  /// Whether the search sees constraint `c` once per training run (search.worst_constraints
+  /// "each"): a bound on the worst run (max_i m_i <= max) is the same feasible set as m_i <= max
+  /// for every i, whose values are smooth where the max has kinks.
   bool SplitForSearch(const ConstraintSpec& c) const {
     return c.over == Aggregate::kWorst && search.worst_constraints == "each";
   }
