@@ -114,6 +114,43 @@ TEST(TuneCliTest, InterruptedRunResumesToTheUninterruptedResult) {
   EXPECT_EQ(b["search"]["replayed_evaluations"], 9);
 }
 
+// with worst_constraints "each" the search sees a bound on the worst run once per training run:
+// its checkpoint records those values (two here), a resumed run replays them to the same result,
+// and the report and --score keep the one bound the job states
+TEST(TuneCliTest, ABoundOnTheWorstRunSplitForTheSearchResumesAndIsReportedAsStated) {
+  json job = TestJob();
+  job["constraints"] =
+      json::array({{{"metric", "L2_tau23"}, {"max", 1.05}, {"over", "worst"}, {"relative_to_start", true}}});
+  job["search"] = {{"local", "LN_COBYLA"}, {"max_evaluations", 24}, {"seed", 3}, {"worst_constraints", "each"}};
+  const std::string file = Write("split.json", job.dump());
+  const std::string full = FreshDir("split_full"), part = FreshDir("split_part");
+  ASSERT_EQ(RunAuvtune("tune " + file + " -q --out " + full).code, 0);
+  ASSERT_EQ(RunAuvtune("tune " + file + " -q --stop-after 9 --out " + part).code, 130);
+  const std::string ckpt = part + "/short_job.checkpoint.json";
+  const json c = json::parse(Slurp(ckpt));
+  ASSERT_EQ(c["evaluations"].size(), 9u);
+  for (const json& e : c["evaluations"]) EXPECT_EQ(e["constraints"].size(), 2u);
+  const Result resumed = RunAuvtune("tune " + file + " -q --out " + part + " --resume " + ckpt);
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  const json a = json::parse(Slurp(full + "/short_job.report.json"));
+  const json b = json::parse(Slurp(part + "/short_job.report.json"));
+  EXPECT_EQ(Deterministic(a), Deterministic(b));
+  EXPECT_EQ(a["search"]["worst_constraints"], "each");
+  ASSERT_EQ(a["constraints"].size(), 2u);  // the bound as stated, and never_diverge's handling
+  EXPECT_EQ(a["constraints"][0]["metric"], "L2_tau23");
+  EXPECT_TRUE(a["constraints"][0]["satisfied"]);
+  ASSERT_GE(a["search"]["best_evaluation"].get<int>(), 0);  // the search improved on the start
+  // --score prints the stated bound, which is the worst run's: the max of the search's two
+  json best = json::array();
+  for (const json& p : a["parameters"]) best.push_back(a["best_parameters"][p["name"].get<std::string>()]);
+  const std::string in = Write("split_points.txt", best.dump() + "\n");
+  const Result r = RunShell(std::string(AUVTUNE_EXE) + " tune " + file + " --score --jobs 1 < " + in + " 2>&1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const json at_best = json::parse(Lines(r.out).at(0));
+  ASSERT_EQ(at_best["constraints"].size(), 1u);
+  EXPECT_EQ(at_best["feasible"], a["convergence"][a["search"]["best_evaluation"].get<int>()]["feasible"]);
+}
+
 TEST(TuneCliTest, ResumeRejectsACheckpointOfAnotherJob) {
   const std::string d = FreshDir("other");
   const std::string ckpt =
