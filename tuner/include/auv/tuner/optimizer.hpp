@@ -75,11 +75,13 @@ struct SearchOptions {
   double max_wall_time_s{600};  // s, whole budget (checked before every evaluation)
   int seed{1};                  // seeds the random starts and NLopt's own generator
   double constraint_tolerance{1e-9};
-  double constraint_margin{0.01};         // the algorithms keep each bounded metric this fraction inside its bound
-  std::string worst_constraints{"worst"};  // a tuning constraint on the worst run: "worst" (the max), or "each" run's
-  double local_initial_step{0.1};         // in unit-cube coordinates
-  double spread_initial_step{0.25};       // of the local starts after the first (0: local_initial_step)
-  double local_xtol{1e-4};                // relative x tolerance of the local polish
+  double constraint_margin{0.01};  // the algorithms keep each bounded metric this fraction inside its bound
+  // a tuning constraint on the worst run: "worst" (the max) or "each" run's (the tuner reads it when
+  // it builds the problem; Optimize does not)
+  std::string worst_constraints{"worst"};
+  double local_initial_step{0.1};    // in unit-cube coordinates
+  double spread_initial_step{0.25};  // of the local starts after the first (0: local_initial_step)
+  double local_xtol{1e-4};           // relative x tolerance of the local polish
 
   static constexpr int kMaxEvaluations = 10000000;
   static constexpr int kMaxStarts = 1000;
@@ -151,9 +153,9 @@ struct SearchOptions {
             "on the bound itself");
     v.Text("worst_constraints",
            &worst_constraints,
-           "how the algorithms see a tuning job's constraint on the worst of its runs: \"each\" (one constraint "
-           "per run: the same feasible set, without the kinks of the max) or \"worst\" (one constraint, the max); "
-           "reports and feasibility use the worst either way");
+           "how the algorithms see a tuning job's constraint on the worst of its runs: \"worst\" (one "
+           "constraint, the max) or \"each\" (one constraint per run: the same feasible set, without the kinks "
+           "of the max); reports and feasibility use the worst either way");
   }
 };
 
