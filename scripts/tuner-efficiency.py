@@ -94,6 +94,8 @@ SEARCHES = {
     # the default with a bound on the worst training run given to the algorithms once per run (the
     # same feasible set without the kinks of the max); measured on every job, not adopted
     "default_each": {"worst_constraints": "each"},
+    # the same, but only in the polishes: the starts see the max, as the default does
+    "default_each_polish": {"worst_constraints": "each_polish"},
     # the default with one change each, on the jobs where most evaluations break the effort bound
     # (ppc_equal, dcarc_fitted_tuned): steps kept 3 % inside the bound, or polishes from the best two points
     "default_margin3": {"constraint_margin": 0.03},

@@ -465,6 +465,48 @@ TEST(OptimizerTest, TwoActiveBoundsGivenSeparatelyReachTheOptimumTheirMaxHides) 
   EXPECT_GT(max_over_each, 1.02) << "the max form did as well on every seed: the test shows nothing";
 }
 
+// constraint_groups: the starts see the two bounds as their max, exactly as if the problem stated
+// only the max (the same points, in the same order), and the polish sees both bounds; groups that
+// do not number the constraints in order are refused
+TEST(OptimizerTest, GroupedBoundsAreTheirMaxInTheStartsAndSeparateInThePolish) {
+  const TwoBounds t;
+  SearchOptions o;
+  o.max_evaluations = 160;
+  double lambda[2];
+  const double f_bound = t.bowl.F(t.Optimum(0.0, lambda));
+  for (int seed : {1, 2, 3}) {
+    o.seed = seed;
+    OptimizationProblem grouped = t.Problem(true, o.constraint_margin);
+    grouped.constraint_groups = {0, 0};
+    const OptimizeResult g = Optimize(grouped, o, {});
+    const OptimizeResult max = Optimize(t.Problem(false, o.constraint_margin), o, {});
+    const int starts_end = o.starts;  // phase 0 is the screen, 1..starts the starts
+    std::size_t n = 0;
+    for (; n < max.history.size() && max.history[n].phase <= starts_end; ++n) {
+      ASSERT_LT(n, g.history.size());
+      EXPECT_EQ(g.history[n].x, max.history[n].x) << "seed " << seed << " evaluation " << n;
+      EXPECT_EQ(g.history[n].phase, max.history[n].phase);
+    }
+    ASSERT_GT(n, 0u);
+    ASSERT_LT(n, g.history.size()) << "no polish ran";
+    EXPECT_GT(g.history[n].phase, starts_end);
+    // the polish saw both bounds: it asked for other points than the max form's polish
+    bool differs = g.history.size() != max.history.size();
+    for (std::size_t k = n; k < std::min(g.history.size(), max.history.size()); ++k) {
+      differs = differs || g.history[k].x != max.history[k].x;
+    }
+    EXPECT_TRUE(differs) << "seed " << seed;
+    ASSERT_TRUE(g.feasible);
+    EXPECT_EQ(g.best.constraints.size(), 2u);
+    EXPECT_GE(g.best.objective, f_bound * (1 - 1e-6));  // feasible on both bounds
+  }
+  OptimizationProblem bad = t.Problem(true, o.constraint_margin);
+  for (const std::vector<int>& groups : std::vector<std::vector<int>>{{0}, {1, 1}, {0, 2}}) {
+    bad.constraint_groups = groups;
+    EXPECT_THROW(Optimize(bad, o, {}), std::invalid_argument);
+  }
+}
+
 // the screen evaluates its spread points first (phase 0, each once, out of the budget); the starts
 // after the first begin at its best points, which they know without evaluating them again
 TEST(OptimizerTest, TheScreenEvaluatesSpreadPointsFirstAndTheStartsBeginAtItsBest) {

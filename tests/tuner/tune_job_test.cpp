@@ -197,7 +197,7 @@ TEST(TuneJobTest, RejectsAnUnknownAlgorithm) {
   ExpectRejected(j, "/search/local", "unknown local algorithm");
   j = GoodJob();
   j["search"]["worst_constraints"] = "max";
-  ExpectRejected(j, "/search/worst_constraints", "must be \"each\" or \"worst\"");
+  ExpectRejected(j, "/search/worst_constraints", "must be \"worst\", \"each\" or \"each_polish\"");
 }
 
 TEST(TuneJobTest, RejectsUnknownFieldsWrongTypesAndNonFiniteNumbers) {
@@ -364,6 +364,9 @@ TEST(TuneObjectiveTest, TheSearchSeesABoundOnTheWorstRunOncePerRunWithTheSameFea
   const PointValue v = objective.SearchValue(&failed);
   EXPECT_EQ(v.constraints[0], job.objective.divergence_penalty);
   EXPECT_EQ(v.constraints[1], job.objective.divergence_penalty);
+  // "each_polish": the same values (the starts see their max, OptimizationProblem::constraint_groups)
+  j["search"]["worst_constraints"] = "each_polish";
+  EXPECT_EQ(Parse(j).SearchConstraintCount(), 4);
   // "worst" (the default): the search sees the constraints as stated
   j["search"]["worst_constraints"] = "worst";
   const TuneJob whole = Parse(j);

@@ -140,9 +140,13 @@ class Search {
 
   // runs phase `index` from x (in place), answering from `cache` (grown with its evaluations)
   // (`step`: the local algorithm's initial step, unit cube)
-  Phase RunPhase(int index, const AlgorithmInfo& alg, int budget, bool local, double step, std::vector<double>* x) {
+  // (`bounds`: the phase sees each group of constraints as its max, OptimizationProblem::constraint_groups)
+  Phase RunPhase(
+      int index, const AlgorithmInfo& alg, int budget, bool local, double step, bool bounds, std::vector<double>* x) {
     const unsigned n = static_cast<unsigned>(problem_.dimension);
     const bool constrained = problem_.constraint_count > 0;
+    grouped_ = bounds && !problem_.constraint_groups.empty();
+    const int seen = grouped_ ? problem_.constraint_groups.back() + 1 : problem_.constraint_count;
     const bool auglag = constrained && !alg.constraints;
     const std::string what = std::string(local ? "local " : "global ") + alg.name;
     const std::string how =
@@ -159,9 +163,8 @@ class Search {
     nlopt_set_upper_bounds(main.get(), hi.data());
     nlopt_set_min_objective(main.get(), &Search::Objective, this);
     if (constrained) {
-      const std::vector<double> tol(problem_.constraint_count, options_.constraint_tolerance);
-      nlopt_add_inequality_mconstraint(
-          main.get(), static_cast<unsigned>(problem_.constraint_count), &Search::Constraints, this, tol.data());
+      const std::vector<double> tol(seen, options_.constraint_tolerance);
+      nlopt_add_inequality_mconstraint(main.get(), static_cast<unsigned>(seen), &Search::Constraints, this, tol.data());
     }
     nlopt_set_maxeval(main.get(), call_limit);
     if (local) {
@@ -237,7 +240,7 @@ class Search {
     // a local start from a spread or screened point may take its own initial step
     const double step =
         s > 0 && options_.spread_initial_step > 0 ? options_.spread_initial_step : options_.local_initial_step;
-    const Phase p = RunPhase(index, alg, budget, local, step, &x);
+    const Phase p = RunPhase(index, alg, budget, local, step, true, &x);
     abandon_after_ = 0;
     out.phase = result_.phases[index];
     out.records.assign(result_.history.begin() + static_cast<std::ptrdiff_t>(first), result_.history.end());
@@ -316,7 +319,17 @@ class Search {
     Search* s = static_cast<Search*>(data);
     const PointValue* v = s->SafeValue(n, x);
     const std::vector<double>& margins = s->problem_.constraint_margins;
-    for (unsigned k = 0; k < m; ++k) c[k] = v ? v->constraints[k] + (k < margins.size() ? margins[k] : 0.0) : HUGE_VAL;
+    const auto seen = [&](std::size_t k) {
+      return v ? v->constraints[k] + (k < margins.size() ? margins[k] : 0.0) : HUGE_VAL;
+    };
+    if (!s->grouped_) {
+      for (unsigned k = 0; k < m; ++k) c[k] = seen(k);
+      return;
+    }
+    // each group as the max of its parts
+    const std::vector<int>& groups = s->problem_.constraint_groups;
+    for (unsigned g = 0; g < m; ++g) c[g] = -HUGE_VAL;
+    for (std::size_t k = 0; k < groups.size(); ++k) c[groups[k]] = std::max(c[groups[k]], seen(k));
   }
 
   const PointValue* SafeValue(unsigned n, const double* x) noexcept {
@@ -439,6 +452,7 @@ class Search {
   int phase_hits_{0};
   int phase_failed_{0};
   int abandon_after_{0};  // this phase's rule (starts only)
+  bool grouped_{false};   // this phase sees the groups of constraints as their max
   bool abandoned_{false};
   bool stopped_{false};
   std::string stop_reason_;
@@ -512,8 +526,9 @@ void SearchOptions::Validate() const {
   if (start_points != "random" && start_points != "lds") {
     throw ConfigError("", "/start_points", "\"" + start_points + "\"", "must be \"random\" or \"lds\"");
   }
-  if (worst_constraints != "each" && worst_constraints != "worst") {
-    throw ConfigError("", "/worst_constraints", "\"" + worst_constraints + "\"", "must be \"each\" or \"worst\"");
+  if (worst_constraints != "worst" && worst_constraints != "each" && worst_constraints != "each_polish") {
+    throw ConfigError(
+        "", "/worst_constraints", "\"" + worst_constraints + "\"", "must be \"worst\", \"each\" or \"each_polish\"");
   }
 }
 
@@ -533,6 +548,11 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
     throw std::invalid_argument("start_points must be \"random\" or \"lds\"");
   }
   if (o.polish_from < 1) throw std::invalid_argument("polish_from must be >= 1");
+  if (const std::vector<int>& g = problem.constraint_groups; !g.empty()) {
+    bool ordered = static_cast<int>(g.size()) == problem.constraint_count && g.front() == 0;
+    for (std::size_t k = 1; k < g.size() && ordered; ++k) ordered = g[k] == g[k - 1] || g[k] == g[k - 1] + 1;
+    if (!ordered) throw std::invalid_argument("constraint_groups must number every constraint 0, 1, ... in order");
+  }
 
   Search search(problem, o, hooks);
   // the starts: global phases, or local ones without a global algorithm (multi-start local
@@ -595,8 +615,8 @@ OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions&
       if (budget < 1) continue;
       search.KnowAll();
       std::vector<double> x = from[j];
-      const Search::Phase p =
-          search.RunPhase(offset + o.starts + static_cast<int>(j), *local, budget, true, o.local_initial_step, &x);
+      const Search::Phase p = search.RunPhase(
+          offset + o.starts + static_cast<int>(j), *local, budget, true, o.local_initial_step, false, &x);
       last_code = p.code;
       last_spent = p.spent;
       ran = true;

@@ -246,6 +246,14 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
   // bound; the never-diverge constraint (the fraction of runs that diverged, last) has none
   problem.constraint_margins.assign(job.SearchConstraintCount() - (job.never_diverge_constraint ? 1 : 0),
                                     job.search.constraint_margin);
+  // "each_polish": the starts see each split bound as the max of its parts (the bound as stated)
+  if (job.search.worst_constraints == "each_polish") {
+    for (std::size_t k = 0; k < job.constraints.size(); ++k) {
+      const std::size_t parts = job.SplitForSearch(job.constraints[k]) ? job.training.size() : 1;
+      problem.constraint_groups.insert(problem.constraint_groups.end(), parts, static_cast<int>(k));
+    }
+    if (job.never_diverge_constraint) problem.constraint_groups.push_back(static_cast<int>(job.constraints.size()));
+  }
   bool start_inside = true;  // the start's unit point maps back to the start gains exactly
   for (const TuneParameter& p : job.parameters) {
     problem.start.push_back(p.ToUnit(p.start));

@@ -50,6 +50,11 @@ struct OptimizationProblem {
   /// c_k + margin_k <= 0, while feasibility and the best point are judged on c_k <= 0 (empty: no
   /// margins). A local algorithm that follows an active constraint then steps on its feasible side.
   std::vector<double> constraint_margins;
+  /// Constraints that are parts of one bound (a bound on the worst of several runs, given once per
+  /// run): constraint k is part of bound constraint_groups[k] (0, 1, ... in order). When given,
+  /// the starts see each bound as the max of its parts, c_g = max_{k in g} (c_k + margin_k), and
+  /// the polishes see every part (empty: every phase sees every constraint).
+  std::vector<int> constraint_groups;
 };
 
 /// How to search. Algorithm names are NLopt's without the prefix ("GN_CRS2_LM", "LN_BOBYQA").
@@ -60,8 +65,8 @@ struct SearchOptions {
   // three COBYLA starts (from the given gains with small steps, from the two best screened points
   // with larger ones), each keeping the constraints 1 % inside their bounds, feasibility first,
   // sharing 70 % of the budget; then a polish of the best point with the rest. A tuning job's bound
-  // on its worst run reaches the algorithms as that one bound (worst_constraints "each", one bound
-  // per run, was measured and not adopted: results/tuned/efficiency/each/).
+  // on its worst run reaches the algorithms as that one bound (worst_constraints "each" and
+  // "each_polish" were measured beside it: results/tuned/efficiency/each/).
   std::string global{""};           // "" : no global phase (the starts are local phases)
   std::string local{"LN_COBYLA"};   // "" : no local phase
   int starts{3};                    // independent seeded starts (start 0 from `start`, the rest spread)
@@ -76,8 +81,8 @@ struct SearchOptions {
   int seed{1};                  // seeds the random starts and NLopt's own generator
   double constraint_tolerance{1e-9};
   double constraint_margin{0.01};  // the algorithms keep each bounded metric this fraction inside its bound
-  // a tuning constraint on the worst run: "worst" (the max) or "each" run's (the tuner reads it when
-  // it builds the problem; Optimize does not)
+  // a tuning constraint on the worst run: "worst" (the max), "each" run's, or "each_polish" (the
+  // max in the starts, each run's in the polishes); the tuner reads it when it builds the problem
   std::string worst_constraints{"worst"};
   double local_initial_step{0.1};    // in unit-cube coordinates
   double spread_initial_step{0.25};  // of the local starts after the first (0: local_initial_step)
@@ -154,8 +159,9 @@ struct SearchOptions {
     v.Text("worst_constraints",
            &worst_constraints,
            "how the algorithms see a tuning job's constraint on the worst of its runs: \"worst\" (one "
-           "constraint, the max) or \"each\" (one constraint per run: the same feasible set, without the kinks "
-           "of the max); reports and feasibility use the worst either way");
+           "constraint, the max), \"each\" (one constraint per run: the same feasible set, without the kinks "
+           "of the max) or \"each_polish\" (the max in the starts, one per run in the polishes); reports and "
+           "feasibility use the worst in every case");
   }
 };
 

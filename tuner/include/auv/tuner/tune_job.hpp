@@ -245,10 +245,10 @@ struct TuneJob {
   /// constraint): the values reports and `tune --score` give.
   int ConstraintCount() const { return static_cast<int>(constraints.size()) + (never_diverge_constraint ? 1 : 0); }
   /// Whether the search sees constraint `c` once per training run (search.worst_constraints
-  /// "each"): a bound on the worst run (max_i m_i <= max) is the same feasible set as m_i <= max
-  /// for every i, whose values are smooth where the max has kinks.
+  /// "each", or "each_polish" in the polishes): a bound on the worst run (max_i m_i <= max) is the
+  /// same feasible set as m_i <= max for every i, whose values are smooth where the max has kinks.
   bool SplitForSearch(const ConstraintSpec& c) const {
-    return c.over == Aggregate::kWorst && search.worst_constraints == "each";
+    return c.over == Aggregate::kWorst && search.worst_constraints != "worst";
   }
   /// Number of NLopt inequality constraints: ConstraintCount(), each split constraint counted
   /// once per training run.
