@@ -182,14 +182,17 @@ PointValue TuneObjective::Value(std::vector<ScenarioRun>* runs,
 }
 
 PointValue TuneObjective::operator()(const std::vector<double>& unit_x) const {
-  const std::unique_ptr<Gains> gains = job_.GainsWith(job_.Values(unit_x));
-  last_runs_ = RunGains(job_, *gains, job_.training, threads_, runner_);
+  RunTraining(job_.Values(unit_x));
   return SearchValue(&last_runs_);
 }
 
-PointValue TuneObjective::AtValues(const std::vector<double>& values) const {
+void TuneObjective::RunTraining(const std::vector<double>& values) const {
   const std::unique_ptr<Gains> gains = job_.GainsWith(values);
   last_runs_ = RunGains(job_, *gains, job_.training, threads_, runner_);
+}
+
+PointValue TuneObjective::AtValues(const std::vector<double>& values) const {
+  RunTraining(values);
   return Evaluate(&last_runs_);
 }
 
@@ -247,13 +250,7 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
   problem.constraint_margins.assign(job.SearchConstraintCount() - (job.never_diverge_constraint ? 1 : 0),
                                     job.search.constraint_margin);
   // "each_polish": the starts see each split bound as the max of its parts (the bound as stated)
-  if (job.search.worst_constraints == "each_polish") {
-    for (std::size_t k = 0; k < job.constraints.size(); ++k) {
-      const std::size_t parts = job.SplitForSearch(job.constraints[k]) ? job.training.size() : 1;
-      problem.constraint_groups.insert(problem.constraint_groups.end(), parts, static_cast<int>(k));
-    }
-    if (job.never_diverge_constraint) problem.constraint_groups.push_back(static_cast<int>(job.constraints.size()));
-  }
+  if (job.search.worst_constraints == "each_polish") problem.constraint_groups = job.SearchConstraintGroups();
   bool start_inside = true;  // the start's unit point maps back to the start gains exactly
   for (const TuneParameter& p : job.parameters) {
     problem.start.push_back(p.ToUnit(p.start));

@@ -78,6 +78,7 @@ class TuneObjective {
  private:
   double Score(const ScenarioRun& r) const;
   PointValue Value(std::vector<ScenarioRun>* runs, const std::vector<ScenarioRun>* reference, bool split) const;
+  void RunTraining(const std::vector<double>& values) const;  // simulates the training set into last_runs_
   const TuneJob& job_;
   int threads_;
   const ScenarioRunner* runner_;

@@ -250,13 +250,19 @@ struct TuneJob {
   bool SplitForSearch(const ConstraintSpec& c) const {
     return c.over == Aggregate::kWorst && search.worst_constraints != "worst";
   }
+  /// The stated constraint behind each constraint the search sees, in order: a split constraint
+  /// once per training run, never-diverge (when a constraint) last.
+  std::vector<int> SearchConstraintGroups() const {
+    std::vector<int> g;
+    for (std::size_t k = 0; k < constraints.size(); ++k) {
+      g.insert(g.end(), SplitForSearch(constraints[k]) ? training.size() : 1, static_cast<int>(k));
+    }
+    if (never_diverge_constraint) g.push_back(static_cast<int>(constraints.size()));
+    return g;
+  }
   /// Number of NLopt inequality constraints: ConstraintCount(), each split constraint counted
   /// once per training run.
-  int SearchConstraintCount() const {
-    int n = never_diverge_constraint ? 1 : 0;
-    for (const ConstraintSpec& c : constraints) n += SplitForSearch(c) ? static_cast<int>(training.size()) : 1;
-    return n;
-  }
+  int SearchConstraintCount() const { return static_cast<int>(SearchConstraintGroups().size()); }
   /// The starting gains with the parameters set to `values` (one per parameter).
   std::unique_ptr<Gains> GainsWith(const std::vector<double>& values) const;
   /// Parameter values at a unit-cube point.
