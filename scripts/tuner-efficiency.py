@@ -89,12 +89,15 @@ SEARCHES = {
     "cobyla3_screen_spread25_margin_polish30": {**_SPREAD25_MARGIN, "polish_share": 0.3},
     "cobyla3_screen_spread25_margin_polish50": {**_SPREAD25_MARGIN, "polish_share": 0.5},
     # the default of `tune` (SearchOptions): the fields a job may leave out (in the 8-parameter
-    # shipped jobs, cobyla3_screen_spread25_margin)
+    # shipped jobs, cobyla3_screen_spread25_margin with a bound on the worst training run given to
+    # the starts as the max and to the polish once per run)
     "default": {},
-    # the default with a bound on the worst training run given to the algorithms once per run (the
-    # same feasible set without the kinks of the max); measured on every job, not adopted
+    # the default before that: every phase sees the max (the searches below keep this meaning)
+    "default_worst": {"worst_constraints": "worst"},
+    # every phase sees a bound on the worst training run once per run (the same feasible set without
+    # the kinks of the max); measured on every job, not adopted
     "default_each": {"worst_constraints": "each"},
-    # the same, but only in the polishes: the starts see the max, as the default does
+    # the same, but only in the polishes: the starts see the max (the default since it was measured)
     "default_each_polish": {"worst_constraints": "each_polish"},
     # the default with one change each, on the jobs where most evaluations break the effort bound
     # (ppc_equal, dcarc_fitted_tuned): steps kept 3 % inside the bound, or polishes from the best two points
@@ -106,6 +109,8 @@ SEARCHES = {
 # every field the searches above leave out is given its value from before `tune`'s default changed,
 # so each keeps the meaning it had when it was measured
 for _name, _search in SEARCHES.items():
+    if _name != "default":
+        _search.setdefault("worst_constraints", "worst")
     if not _name.startswith("default"):
         _search.setdefault("start_points", "random")
         _search.setdefault("abandon_after", 0)

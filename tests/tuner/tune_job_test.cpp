@@ -329,8 +329,8 @@ TEST(TuneObjectiveTest, TheSearchSeesABoundOnTheWorstRunOncePerRunWithTheSameFea
   j["constraints"] = json::array({{{"metric", "L2_tau23"}, {"max", 35.0}, {"over", "worst"}},
                                   {{"metric", "L2_tau23"}, {"max", 50.0}, {"over", "mean"}}});
   j["never_diverge"] = "constraint";
-  EXPECT_EQ(Parse(j).search.worst_constraints, "worst");  // the default
-  EXPECT_EQ(Parse(j).SearchConstraintCount(), 3);
+  EXPECT_EQ(Parse(j).search.worst_constraints, "each_polish");  // the default
+  EXPECT_EQ(Parse(j).SearchConstraintCount(), 4);
   j["search"]["worst_constraints"] = "each";
   const TuneJob job = Parse(j);
   ASSERT_EQ(job.training.size(), 2u);
@@ -367,7 +367,7 @@ TEST(TuneObjectiveTest, TheSearchSeesABoundOnTheWorstRunOncePerRunWithTheSameFea
   // "each_polish": the same values (the starts see their max, OptimizationProblem::constraint_groups)
   j["search"]["worst_constraints"] = "each_polish";
   EXPECT_EQ(Parse(j).SearchConstraintCount(), 4);
-  // "worst" (the default): the search sees the constraints as stated
+  // "worst": the search sees the constraints as stated
   j["search"]["worst_constraints"] = "worst";
   const TuneJob whole = Parse(j);
   EXPECT_EQ(whole.SearchConstraintCount(), 3);

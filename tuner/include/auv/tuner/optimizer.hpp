@@ -65,8 +65,9 @@ struct SearchOptions {
   // three COBYLA starts (from the given gains with small steps, from the two best screened points
   // with larger ones), each keeping the constraints 1 % inside their bounds, feasibility first,
   // sharing 70 % of the budget; then a polish of the best point with the rest. A tuning job's bound
-  // on its worst run reaches the algorithms as that one bound (worst_constraints "each" and
-  // "each_polish" were measured beside it: results/tuned/efficiency/each/).
+  // on its worst run reaches the starts as that one bound (the max) and the polish as one bound per
+  // run (worst_constraints "each_polish", measured against "worst" and "each":
+  // results/tuned/efficiency/each/).
   std::string global{""};           // "" : no global phase (the starts are local phases)
   std::string local{"LN_COBYLA"};   // "" : no local phase
   int starts{3};                    // independent seeded starts (start 0 from `start`, the rest spread)
@@ -81,9 +82,9 @@ struct SearchOptions {
   int seed{1};                  // seeds the random starts and NLopt's own generator
   double constraint_tolerance{1e-9};
   double constraint_margin{0.01};  // the algorithms keep each bounded metric this fraction inside its bound
-  // a tuning constraint on the worst run: "worst" (the max), "each" run's, or "each_polish" (the
-  // max in the starts, each run's in the polishes); the tuner reads it when it builds the problem
-  std::string worst_constraints{"worst"};
+  // a tuning constraint on the worst run: "each_polish" (the max in the starts, each run's in the
+  // polishes), "worst" (the max) or "each" run's; the tuner reads it when it builds the problem
+  std::string worst_constraints{"each_polish"};
   double local_initial_step{0.1};    // in unit-cube coordinates
   double spread_initial_step{0.25};  // of the local starts after the first (0: local_initial_step)
   double local_xtol{1e-4};           // relative x tolerance of the local polish
@@ -158,9 +159,9 @@ struct SearchOptions {
             "on the bound itself");
     v.Text("worst_constraints",
            &worst_constraints,
-           "how the algorithms see a tuning job's constraint on the worst of its runs: \"worst\" (one "
-           "constraint, the max), \"each\" (one constraint per run: the same feasible set, without the kinks "
-           "of the max) or \"each_polish\" (the max in the starts, one per run in the polishes); reports and "
+           "how the algorithms see a tuning job's constraint on the worst of its runs: \"each_polish\" (the "
+           "max in the starts, one constraint per run in the polishes), \"worst\" (one constraint, the max) or "
+           "\"each\" (one constraint per run: the same feasible set, without the kinks of the max); reports and "
            "feasibility use the worst in every case");
   }
 };
