@@ -9,7 +9,8 @@ objective (the same normalizers, constraints and divergence penalty), so the num
 
 For each job and search it reports the median and the worst best-feasible objective over the
 seeds, the fraction of evaluations spent on diverged or infeasible gains, the wall time per
-evaluation, and draws the median best-so-far curve (gnuplot).
+evaluation, the tuned gains' objective on the job's held-out validation set (and on how many of its
+scenarios they diverged), and draws the median best-so-far curve (gnuplot).
 
     scripts/tuner-efficiency.py                          # every job, seeds 1-5, the default search and TPE
     scripts/tuner-efficiency.py --jobs gappc.nominal --searches today,default --seeds 1-3 --no-tpe
@@ -203,6 +204,12 @@ def run_nlopt(auvtune, ws, job_rel, search_name, seed, threads):
     r["wall_s"] = wall
     r["search_wall_s"] = rep["wall_time_s"]
     r["repeated_points"] = rep["search"].get("repeated_points", 0)
+    # the tuned gains on the job's held-out validation set (the report's summary): the guard against
+    # a search that wins on the training set by overfitting it
+    if rep["validation"]:
+        r["held_out"] = rep["summary"]["tuned"]["validation"]["objective"]
+        r["held_out_diverged"] = sum(1 for v in rep["validation"] if v["tuned"]["diverged"])
+        r["held_out_scenarios"] = len(rep["validation"])
     for suffix in (".report.json", ".gains.json", ".md"):
         os.remove(os.path.join(out, job["name"] + suffix))
     os.remove(variant)
@@ -303,7 +310,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--auvtune", default=os.path.join(ROOT, "build", "app", "auvtune"))
     ap.add_argument("--jobs", default="", help="comma-separated job names (file stems, e.g. gappc.nominal,equal/ppc)")
-    ap.add_argument("--searches", default="today", help="comma-separated names of SEARCHES")
+    ap.add_argument("--searches", default="default", help="comma-separated names of SEARCHES")
     ap.add_argument("--seeds", default="1-5")
     ap.add_argument("--no-tpe", action="store_true", help="skip Optuna's TPE")
     ap.add_argument("--install-tpe", action="store_true", help="apt-get install python3-optuna when missing")
@@ -391,8 +398,9 @@ def main():
     md = ["# Tuner efficiency: best feasible objective per evaluation", "",
           f"Regenerate: `scripts/tuner-efficiency.py {' '.join(sys.argv[1:])}`".rstrip(), "",
           f"Seeds {a.seeds}; each job at its own budget; lower is better; inf: no feasible point found.", "",
-          "| job | budget | search | median | worst | worst / median | diverged | infeasible | s / evaluation |",
-          "|---|---:|---|---:|---:|---:|---:|---:|---:|"]
+          "| job | budget | search | median | worst | worst / median | diverged | infeasible | s / evaluation "
+          "| held-out median | held-out diverged, per seed |",
+          "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|"]
     for j in jobs:
         with open(os.path.join(ROOT, j)) as f:
             job = json.load(f)
@@ -417,19 +425,32 @@ def main():
                 "evaluations": [r["evaluations"] for r in rs],
                 "repeated_points": [r["repeated_points"] for r in rs],
             }
+            # held out: runs kept before it was recorded, and TPE (scored on the training set only), have none
+            if all("held_out" in r for r in rs):
+                e["held_out"] = [r["held_out"] for r in rs]
+                e["held_out_median"] = statistics.median(e["held_out"])
+                e["held_out_diverged"] = [r["held_out_diverged"] for r in rs]
+                e["held_out_scenarios"] = rs[0]["held_out_scenarios"]
             entry["searches"][n] = {k: (None if isinstance(v, float) and math.isinf(v) else v) for k, v in e.items()}
             entry["searches"][n]["best"] = [None if math.isinf(b) else b for b in best]
             curves[n] = [r["curve"] for r in rs]
             ratio = f"{e['worst_over_median']:.2f}" if e["worst_over_median"] else "-"
+            held = "- | -"
+            if "held_out" in e:
+                held = (f"{e['held_out_median']:.4g} | "
+                        f"{' '.join(str(d) for d in e['held_out_diverged'])} of {e['held_out_scenarios']}")
             md.append(f"| {job['name']} | {budget} | {n} | {med:.4g} | {worst:.4g} | {ratio} | "
                       f"{100 * e['diverged_fraction']:.0f} % | {100 * e['infeasible_fraction']:.0f} % | "
-                      f"{e['seconds_per_evaluation']:.3f} |")
+                      f"{e['seconds_per_evaluation']:.3f} | {held} |")
         if curves:
             report["jobs"].append(entry)
             gnuplot_curves(a.out, job["name"], curves, budget)
     md += ["", "Diverged: evaluations with at least one training run that diverged. Infeasible: the others that "
            "break a constraint. s / evaluation: search wall time over evaluations, one thread, two runs at once "
-           "on the machine (TPE's includes its own sampling).", ""]
+           "on the machine (TPE's includes its own sampling). Held-out median: the median over seeds of the tuned "
+           "gains' objective on the job's held-out validation set (the tune report's summary; -: not recorded, and "
+           "TPE's best points are scored on the training set only); held-out diverged: the held-out scenarios on "
+           "which they diverged, seed by seed.", ""]
     with open(os.path.join(a.out, "efficiency.json.tmp"), "w") as f:
         json.dump(report, f, indent=1)
     os.replace(os.path.join(a.out, "efficiency.json.tmp"), os.path.join(a.out, "efficiency.json"))
