@@ -6,4 +6,4 @@ set ylabel 'objective (lower is better)'
 set logscale y
 set grid
 set key top right
-plot 'dcarc_equal.dat' using 1:2 with lines lw 2 title 'default', 'dcarc_equal.dat' using 1:3 with lines lw 2 title 'default_each', 'dcarc_equal.dat' using 1:4 with lines lw 2 title 'default_each_polish', 'dcarc_equal.dat' using 1:5 with lines lw 2 title 'tpe'
+plot 'dcarc_equal.dat' using 1:2 with lines lw 2 title 'default_worst', 'dcarc_equal.dat' using 1:3 with lines lw 2 title 'default_each', 'dcarc_equal.dat' using 1:4 with lines lw 2 title 'default_each_polish', 'dcarc_equal.dat' using 1:5 with lines lw 2 title 'tpe'

@@ -6,4 +6,4 @@ set ylabel 'objective (lower is better)'
 set logscale y
 set grid
 set key top right
-plot 'gappc_nominal.dat' using 1:2 with lines lw 2 title 'default', 'gappc_nominal.dat' using 1:3 with lines lw 2 title 'default_each', 'gappc_nominal.dat' using 1:4 with lines lw 2 title 'default_each_polish', 'gappc_nominal.dat' using 1:5 with lines lw 2 title 'tpe'
+plot 'gappc_nominal.dat' using 1:2 with lines lw 2 title 'default_worst', 'gappc_nominal.dat' using 1:3 with lines lw 2 title 'default_each', 'gappc_nominal.dat' using 1:4 with lines lw 2 title 'default_each_polish', 'gappc_nominal.dat' using 1:5 with lines lw 2 title 'tpe'

@@ -6,4 +6,4 @@ set ylabel 'objective (lower is better)'
 set logscale y
 set grid
 set key top right
-plot 'ppc_equal.dat' using 1:2 with lines lw 2 title 'default', 'ppc_equal.dat' using 1:3 with lines lw 2 title 'default_margin3', 'ppc_equal.dat' using 1:4 with lines lw 2 title 'default_polish2', 'ppc_equal.dat' using 1:5 with lines lw 2 title 'tpe'
+plot 'ppc_equal.dat' using 1:2 with lines lw 2 title 'default_worst', 'ppc_equal.dat' using 1:3 with lines lw 2 title 'default_margin3', 'ppc_equal.dat' using 1:4 with lines lw 2 title 'default_polish2', 'ppc_equal.dat' using 1:5 with lines lw 2 title 'tpe'
