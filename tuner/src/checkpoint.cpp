@@ -60,6 +60,7 @@ std::vector<EvaluationRecord> ParseCheckpoint(const std::string& text,
   }
   *elapsed_s = c.elapsed_s;
   std::vector<EvaluationRecord> out;
+  const int seen = job.SearchConstraintCount();
   for (std::size_t i = 0; i < c.evaluations.size(); ++i) {
     const CheckpointEvaluation& e = c.evaluations[i];
     const io::Location at = root.At("evaluations").At(i);
@@ -67,11 +68,10 @@ std::vector<EvaluationRecord> ParseCheckpoint(const std::string& text,
       throw at.At("x").Error(std::to_string(e.x.size()) + " coordinates",
                              "must have one coordinate per parameter (" + std::to_string(job.parameters.size()) + ")");
     }
-    if (static_cast<int>(e.constraints.size()) != job.SearchConstraintCount()) {
+    if (static_cast<int>(e.constraints.size()) != seen) {
       throw at.At("constraints")
           .Error(std::to_string(e.constraints.size()) + " values",
-                 "must have one value per constraint the search sees (" + std::to_string(job.SearchConstraintCount()) +
-                     ")");
+                 "must have one value per constraint the search sees (" + std::to_string(seen) + ")");
     }
     EvaluationRecord r;
     r.index = static_cast<int>(i);

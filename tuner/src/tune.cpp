@@ -247,7 +247,7 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
   problem.constraint_count = job.SearchConstraintCount();
   // the metric constraints are normalised, (metric - max) / max: the margin is a fraction of the
   // bound; the never-diverge constraint (the fraction of runs that diverged, last) has none
-  problem.constraint_margins.assign(job.SearchConstraintCount() - (job.never_diverge_constraint ? 1 : 0),
+  problem.constraint_margins.assign(problem.constraint_count - (job.never_diverge_constraint ? 1 : 0),
                                     job.search.constraint_margin);
   // "each_polish": the starts see each split bound as the max of its parts (the bound as stated)
   if (job.search.worst_constraints == "each_polish") problem.constraint_groups = job.SearchConstraintGroups();
