@@ -10,7 +10,7 @@ objective (the same normalizers, constraints and divergence penalty), so the num
 For each job and search it reports the median and the worst best-feasible objective over the
 seeds, the fraction of evaluations spent on diverged or infeasible gains, the wall time per
 evaluation, the tuned gains' objective on the job's held-out validation set (and on how many of its
-scenarios they diverged), and draws the median best-so-far curve (gnuplot).
+scenarios they diverged; for TPE, of its best feasible point), and draws the median best-so-far curve (gnuplot).
 
     scripts/tuner-efficiency.py                          # every job, seeds 1-5, the default search and TPE
     scripts/tuner-efficiency.py --jobs gappc.nominal --searches today,default --seeds 1-3 --no-tpe
@@ -243,7 +243,7 @@ def run_tpe(auvtune, ws, job_rel, seed, threads):
     params = job["parameters"]
     proc = subprocess.Popen([auvtune, "tune", path, "--score", "--jobs", str(threads)], stdin=subprocess.PIPE,
                             stdout=subprocess.PIPE, text=True, bufsize=1)
-    objectives, feasibles, failed = [], [], []
+    objectives, feasibles, failed, points = [], [], [], []
 
     def objective(trial):
         values = [trial.suggest_float(p["name"], p["lower"], p["upper"], log=p.get("scale") == "log")
@@ -255,6 +255,7 @@ def run_tpe(auvtune, ws, job_rel, seed, threads):
         objectives.append(res["objective"])
         feasibles.append(res["feasible"])
         failed.append(res["failed"] > 0)
+        points.append(values)
         return res["objective"]
 
     def constraints(trial):
@@ -275,7 +276,57 @@ def run_tpe(auvtune, ws, job_rel, seed, threads):
     r["wall_s"] = wall
     r["search_wall_s"] = wall
     r["repeated_points"] = 0
+    best = [i for i, (o, f) in enumerate(zip(objectives, feasibles)) if f and o == r["best"]]
+    if best and job.get("validation"):
+        r.update(tpe_held_out(auvtune, path, job, points[best[0]], r["best"], seed, threads))
     return r
+
+
+def tpe_held_out(auvtune, path, job, values, best, seed, threads):
+    """TPE's best feasible point on the job's held-out validation set, scored as the tuner scores its
+    own tuned gains: the point is written into the job's start gains and given to a one-evaluation
+    tune of the job as a reference, whose report summary scores it with the job's own normalizers.
+    Its training objective there must be the one TPE was given, or the point was not carried over."""
+    folder = os.path.dirname(path)
+    with open(os.path.join(folder, job["gains"])) as f:
+        gains = json.load(f)
+    for p, v in zip(job["parameters"], values):
+        field, _, index = p["name"].partition("[")
+        if index:
+            gains[field][int(index[:-1])] = v
+        else:
+            gains[field] = v
+    name = f"{job['name']}__tpe__s{seed}"
+    gains_path = os.path.join(folder, f".{name}.gains.json")
+    with open(gains_path, "w") as f:
+        json.dump(gains, f, indent=1)
+    variant = copy.deepcopy(job)
+    variant["name"] = name
+    variant["references"] = [{"label": "tpe_best", "gains": os.path.basename(gains_path)}]
+    variant["search"] = {"global": "", "local": "LN_COBYLA", "starts": 1, "screen": 0, "max_evaluations": 1,
+                         "seed": seed, "max_wall_time_s": 1e6}
+    variant_path = os.path.join(folder, f".{name}.json")
+    with open(variant_path, "w") as f:
+        json.dump(variant, f, indent=1)
+    out = tempfile.mkdtemp(prefix="auvtune-tpe-held-out-")
+    try:
+        subprocess.run([auvtune, "tune", variant_path, "-q", "--jobs", str(threads), "--out", out], check=True,
+                       stdout=subprocess.DEVNULL)
+        with open(os.path.join(out, name + ".report.json")) as f:
+            rep = json.load(f)
+    finally:
+        shutil.rmtree(out, ignore_errors=True)
+        os.remove(variant_path)
+        os.remove(gains_path)
+    summary = rep["summary"]["tpe_best"]
+    if not math.isclose(summary["training"]["objective"], best, rel_tol=1e-12, abs_tol=0.0):
+        raise RuntimeError(f"{name}: the reference scores {summary['training']['objective']} on the training set, "
+                           f"TPE's best was {best}")
+    return {
+        "held_out": summary["validation"]["objective"],
+        "held_out_diverged": sum(1 for v in rep["validation"] if v["tpe_best"]["diverged"]),
+        "held_out_scenarios": len(rep["validation"]),
+    }
 
 
 def gnuplot_curves(out_dir, job_name, curves, budget):
@@ -425,7 +476,7 @@ def main():
                 "evaluations": [r["evaluations"] for r in rs],
                 "repeated_points": [r["repeated_points"] for r in rs],
             }
-            # held out: runs kept before it was recorded, and TPE (scored on the training set only), have none
+            # held out: runs kept before it was recorded have none
             if all("held_out" in r for r in rs):
                 e["held_out"] = [r["held_out"] for r in rs]
                 e["held_out_median"] = statistics.median(e["held_out"])
@@ -448,9 +499,9 @@ def main():
     md += ["", "Diverged: evaluations with at least one training run that diverged. Infeasible: the others that "
            "break a constraint. s / evaluation: search wall time over evaluations, one thread, two runs at once "
            "on the machine (TPE's includes its own sampling). Held-out median: the median over seeds of the tuned "
-           "gains' objective on the job's held-out validation set (the tune report's summary; -: not recorded, and "
-           "TPE's best points are scored on the training set only); held-out diverged: the held-out scenarios on "
-           "which they diverged, seed by seed.", ""]
+           "gains' objective on the job's held-out validation set (the tune report's summary; for TPE, its best "
+           "feasible point scored there as a reference gains file of the job; -: not recorded); held-out "
+           "diverged: the held-out scenarios on which they diverged, seed by seed.", ""]
     with open(os.path.join(a.out, "efficiency.json.tmp"), "w") as f:
         json.dump(report, f, indent=1)
     os.replace(os.path.join(a.out, "efficiency.json.tmp"), os.path.join(a.out, "efficiency.json"))
