@@ -319,7 +319,7 @@ def tpe_held_out(auvtune, path, job, values, best, seed, threads):
         os.remove(variant_path)
         os.remove(gains_path)
     summary = rep["summary"]["tpe_best"]
-    if not math.isclose(summary["training"]["objective"], best, rel_tol=1e-12, abs_tol=0.0):
+    if summary["training"]["objective"] != best:  # the same point, normalizers and scoring: the same bits
         raise RuntimeError(f"{name}: the reference scores {summary['training']['objective']} on the training set, "
                            f"TPE's best was {best}")
     return {
