@@ -12,7 +12,8 @@ runs with the actuator bounds on (`"saturate": true`: |tau1| <= tau1_max, |tau2,
 
 A gains argument REV:PATH that is not a file is read from git (`git show REV:PATH`). Prints a
 Markdown table (and writes it to --out, through a temporary file): per gains file, the training and
-held-out objectives and constraints and the held-out scenarios on which it diverged.
+held-out objectives and constraints and the held-out scenarios on which it diverged. For the run,
+the job is rewritten beside itself (a hidden file, so that its relative paths hold; removed after).
 """
 
 import argparse
