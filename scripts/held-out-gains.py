@@ -7,24 +7,58 @@ job's start gains are scored beside them. With --saturate, every gains file (not
 runs with the actuator bounds on (`"saturate": true`: |tau1| <= tau1_max, |tau2,3| <= tau23_max).
 
     scripts/held-out-gains.py configs/tune/gappc.nominal.json results/tuned/gappc_nominal.gains.json
-    scripts/held-out-gains.py configs/tune/gappc.nominal.json results/tuned/gappc_nominal.gains.json \
+    scripts/held-out-gains.py configs/tune/gappc.nominal.json results/tuned/gappc_nominal.gains.json \\
         b2e7a64:results/tuned/gappc_nominal.gains.json --saturate --out results/tuned/efficiency/bounded.md
 
 A gains argument REV:PATH that is not a file is read from git (`git show REV:PATH`). Prints a
 Markdown table (and writes it to --out, through a temporary file): per gains file, the training and
 held-out objectives and constraints and the held-out scenarios on which it diverged. For the run,
 the job is rewritten beside itself (a hidden file, so that its relative paths hold; removed after).
+`score_gains` is also what scripts/tuner-efficiency.py scores TPE's best point with.
 """
 
 import argparse
 import json
-import sys
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def score_gains(auvtune, job_path, gains_list, threads=0):
+    """The report of a one-evaluation tune of the job (a JSON file) with each gains object of
+    `gains_list` as a reference labelled g0, g1, ...: its summary scores them as `tune` scores its
+    tuned gains, on the training and the held-out sets."""
+    with open(job_path) as f:
+        job = json.load(f)
+    tmp = tempfile.mkdtemp(prefix="auvtune-held-out-")
+    try:
+        refs = []
+        for i, gains in enumerate(gains_list):
+            path = os.path.join(tmp, f"gains{i}.json")
+            with open(path, "w") as f:
+                json.dump(gains, f, indent=1)
+            refs.append({"label": f"g{i}", "gains": path})
+        job["name"] = "held_out_gains"
+        job["references"] = refs
+        job["search"] = {"global": "", "local": "LN_COBYLA", "starts": 1, "screen": 0, "max_evaluations": 1,
+                         "seed": 1, "max_wall_time_s": 1e6}
+        # the job is rewritten beside itself so that its relative paths still hold
+        fd, variant = tempfile.mkstemp(prefix=".held-out-gains-", suffix=".json", dir=os.path.dirname(job_path))
+        try:
+            with os.fdopen(fd, "w") as f:
+                json.dump(job, f, indent=1)
+            subprocess.run([auvtune, "tune", variant, "-q", "--jobs", str(threads), "--out",
+                            os.path.join(tmp, "out")], check=True, stdout=subprocess.DEVNULL)
+        finally:
+            os.remove(variant)
+        with open(os.path.join(tmp, "out", "held_out_gains.report.json")) as f:
+            return json.load(f)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 def main():
@@ -37,43 +71,18 @@ def main():
     a = ap.parse_args()
 
     job_path = os.path.abspath(a.job)
-    with open(job_path) as f:
-        job = json.load(f)
-    tmp = tempfile.mkdtemp(prefix="auvtune-held-out-")
-    try:
-        # the job is rewritten beside itself so that its relative paths still hold
-        refs = []
-        labels = []
-        for i, g in enumerate(a.gains):
-            if not os.path.exists(g) and ":" in g:
-                gains = json.loads(subprocess.run(["git", "-C", ROOT, "show", g], check=True, capture_output=True,
-                                                  text=True).stdout)
-            else:
-                with open(g) as f:
-                    gains = json.load(f)
-            if a.saturate:
-                gains["saturate"] = True
-            path = os.path.join(tmp, f"gains{i}.json")
-            with open(path, "w") as f:
-                json.dump(gains, f, indent=1)
-            labels.append(f"g{i}")
-            refs.append({"label": labels[-1], "gains": path})
-        job["name"] = "held_out_gains"
-        job["references"] = refs
-        job["search"] = {"global": "", "local": "LN_COBYLA", "starts": 1, "screen": 0, "max_evaluations": 1,
-                         "seed": 1, "max_wall_time_s": 1e6}
-        variant = os.path.join(os.path.dirname(job_path), f".held-out-gains-{os.getpid()}.json")
-        with open(variant, "w") as f:
-            json.dump(job, f, indent=1)
-        try:
-            subprocess.run([a.auvtune, "tune", variant, "-q", "--out", os.path.join(tmp, "out")], check=True,
-                           stdout=subprocess.DEVNULL)
-        finally:
-            os.remove(variant)
-        with open(os.path.join(tmp, "out", "held_out_gains.report.json")) as f:
-            rep = json.load(f)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+    gains_list = []
+    for g in a.gains:
+        if not os.path.exists(g) and ":" in g:
+            gains = json.loads(subprocess.run(["git", "-C", ROOT, "show", g], check=True, capture_output=True,
+                                              text=True).stdout)
+        else:
+            with open(g) as f:
+                gains = json.load(f)
+        if a.saturate:
+            gains["saturate"] = True
+        gains_list.append(gains)
+    rep = score_gains(a.auvtune, job_path, gains_list)
 
     md = [f"# Gains on the training and held-out sets of `{os.path.relpath(job_path, ROOT)}`"
           f"{' with the actuator bounds on' if a.saturate else ''}", "",
@@ -84,6 +93,7 @@ def main():
              else ""), "",
           "| gains | training | constraint | held out | constraint | diverged (held out) |",
           "|---|---:|---:|---:|---:|---|"]
+    labels = [f"g{i}" for i in range(len(a.gains))]
     for label, name in [("start", "start (the job's gains)")] + list(zip(labels, a.gains)):
         s = rep["summary"][label]
         div = [v["scenario"] for v in rep["validation"] if v[label]["diverged"]]
@@ -96,6 +106,7 @@ def main():
         with open(a.out + ".tmp", "w") as f:
             f.write(text)
         os.replace(a.out + ".tmp", a.out)
+
 
 if __name__ == "__main__":
     main()

@@ -24,6 +24,7 @@ Everything is deterministic but the wall times: the same seeds give the same obj
 import argparse
 import concurrent.futures
 import copy
+import importlib.util
 import json
 import math
 import os
@@ -35,6 +36,11 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+# scores gains files as references of a one-evaluation tune (TPE's best point on the held-out set)
+_spec = importlib.util.spec_from_file_location("held_out_gains", os.path.join(ROOT, "scripts", "held-out-gains.py"))
+_HELD_OUT_GAINS = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_HELD_OUT_GAINS)
 
 # Search configurations (the job's "search" object, seed and budget set per run). "today" is the
 # search the shipped jobs used before this benchmark; "default" is what `tune` now uses when a job
@@ -276,19 +282,18 @@ def run_tpe(auvtune, ws, job_rel, seed, threads):
     r["wall_s"] = wall
     r["search_wall_s"] = wall
     r["repeated_points"] = 0
-    best = [i for i, (o, f) in enumerate(zip(objectives, feasibles)) if f and o == r["best"]]
-    if best and job.get("validation"):
-        r.update(tpe_held_out(auvtune, path, job, points[best[0]], r["best"], seed, threads))
+    best = next((x for x, o, f in zip(points, objectives, feasibles) if f and o == r["best"]), None)
+    if best is not None and job.get("validation"):
+        r.update(tpe_held_out(auvtune, path, job, best, r["best"], threads))
     return r
 
 
-def tpe_held_out(auvtune, path, job, values, best, seed, threads):
+def tpe_held_out(auvtune, path, job, values, best, threads):
     """TPE's best feasible point on the job's held-out validation set, scored as the tuner scores its
-    own tuned gains: the point is written into the job's start gains and given to a one-evaluation
-    tune of the job as a reference, whose report summary scores it with the job's own normalizers.
+    own tuned gains: the point is written into the job's start gains and scored as a reference of a
+    one-evaluation tune of the job (scripts/held-out-gains.py), with the job's own normalizers.
     Its training objective there must be the one TPE was given, or the point was not carried over."""
-    folder = os.path.dirname(path)
-    with open(os.path.join(folder, job["gains"])) as f:
+    with open(os.path.join(os.path.dirname(path), job["gains"])) as f:
         gains = json.load(f)
     for p, v in zip(job["parameters"], values):
         field, _, index = p["name"].partition("[")
@@ -296,35 +301,14 @@ def tpe_held_out(auvtune, path, job, values, best, seed, threads):
             gains[field][int(index[:-1])] = v
         else:
             gains[field] = v
-    name = f"{job['name']}__tpe__s{seed}"
-    gains_path = os.path.join(folder, f".{name}.gains.json")
-    with open(gains_path, "w") as f:
-        json.dump(gains, f, indent=1)
-    variant = copy.deepcopy(job)
-    variant["name"] = name
-    variant["references"] = [{"label": "tpe_best", "gains": os.path.basename(gains_path)}]
-    variant["search"] = {"global": "", "local": "LN_COBYLA", "starts": 1, "screen": 0, "max_evaluations": 1,
-                         "seed": seed, "max_wall_time_s": 1e6}
-    variant_path = os.path.join(folder, f".{name}.json")
-    with open(variant_path, "w") as f:
-        json.dump(variant, f, indent=1)
-    out = tempfile.mkdtemp(prefix="auvtune-tpe-held-out-")
-    try:
-        subprocess.run([auvtune, "tune", variant_path, "-q", "--jobs", str(threads), "--out", out], check=True,
-                       stdout=subprocess.DEVNULL)
-        with open(os.path.join(out, name + ".report.json")) as f:
-            rep = json.load(f)
-    finally:
-        shutil.rmtree(out, ignore_errors=True)
-        os.remove(variant_path)
-        os.remove(gains_path)
-    summary = rep["summary"]["tpe_best"]
+    rep = _HELD_OUT_GAINS.score_gains(auvtune, path, [gains], threads)
+    summary = rep["summary"]["g0"]
     if summary["training"]["objective"] != best:  # the same point, normalizers and scoring: the same bits
-        raise RuntimeError(f"{name}: the reference scores {summary['training']['objective']} on the training set, "
-                           f"TPE's best was {best}")
+        raise RuntimeError(f"{job['name']}: TPE's best point scores {summary['training']['objective']} on the "
+                           f"training set, TPE was given {best}")
     return {
         "held_out": summary["validation"]["objective"],
-        "held_out_diverged": sum(1 for v in rep["validation"] if v["tpe_best"]["diverged"]),
+        "held_out_diverged": sum(1 for v in rep["validation"] if v["g0"]["diverged"]),
         "held_out_scenarios": len(rep["validation"]),
     }
 
