@@ -10,7 +10,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 include(GNUInstallDirs)
 
-# The layers, each optional above the core: io <- core <- fitter, tuner <- report <- app.
+# The layers, each optional above the evaluation layer: io <- core <- eval <- campaign, and
+# core <- fitter, eval <- tuner; all of them <- report <- app.
 option(AUVTUNE_BUILD_FITTER "Build auv_fitter, the Ceres identification of the vehicle model" ON)
 option(AUVTUNE_BUILD_TUNER "Build auv_tuner, the NLopt gain tuner" ON)
 option(AUVTUNE_BUILD_APP "Build auv_report and the auvtune command-line tool (needs the fitter and the tuner)" ON)
@@ -69,15 +70,16 @@ configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/auv/version.
 
 add_subdirectory(io)
 add_subdirectory(core)
-set(_auv_components io core)
+add_subdirectory(eval)
+add_subdirectory(campaign)  # needs only the evaluation layer (no NLopt)
+set(_auv_components io core eval campaign)
 if(AUVTUNE_BUILD_FITTER)
   add_subdirectory(fitter)
   list(APPEND _auv_components fitter)
 endif()
 if(AUVTUNE_BUILD_TUNER)
   add_subdirectory(tuner)
-  add_subdirectory(campaign)
-  list(APPEND _auv_components tuner campaign)
+  list(APPEND _auv_components tuner)
 endif()
 if(AUVTUNE_BUILD_APP)
   add_subdirectory(report)

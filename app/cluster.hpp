@@ -6,9 +6,8 @@
 // on rank 0 alone.
 
 #include <functional>
-#include <string>
 
-#include "auv/campaign/campaign_run.hpp"
+#include "auv/eval/evaluate.hpp"
 #include "auv/tuner/tune.hpp"
 
 namespace auv::app {
@@ -38,20 +37,18 @@ bool BuiltWithMpi();
 /// Rank 0's `value` on every rank (every rank must call it; the value itself without MPI).
 long ShareFromRoot(long value);
 
-/// Runs the campaign's runs [first, runs()) on every rank, each with `o.jobs` threads; ranks ask
-/// rank 0 for runs as they finish them, so a long or diverging run stalls no one. Rank 0 receives
-/// every row, in run order, through `sink` (and `o.progress`); the other ranks never call them.
-/// Every rank must call it with the same `first`. A run that fails on any rank ends the whole job:
-/// rank 0 prints the message and every rank exits with status 1.
-void RunCampaignOnCluster(const campaign::Campaign& c,
-                          long first,
-                          const campaign::RunOptions& o,
-                          const std::function<void(const campaign::Row&)>& sink);
+/// The back end of campaigns on several ranks: every rank runs runs, each with its threads;
+/// ranks ask rank 0 for chunks of runs (their thread count) as they finish them, so a long or
+/// diverging run stalls no one, and send the records back; rank 0 alone receives them. Every rank
+/// must evaluate the same runs. A run that fails on any rank ends the whole job: rank 0 prints the
+/// message and every rank exits with status 1. nullptr (this process's threads) on one rank.
+eval::Backend* ClusterCampaignBackend();
 
-/// For `tune` on several ranks: every rank runs the same (deterministic) search, and the scenarios
-/// of each evaluation are shared out, scenario i to rank i mod size, then gathered on every rank,
-/// so that all ranks see the same runs and take the same path. Empty (one process) on one rank.
-tuner::ScenarioRunner ClusterScenarioRunner();
+/// The back end of `tune` on several ranks: every rank runs the same (deterministic) search, and
+/// the scenarios of each evaluation are shared out, run i to rank i mod size (of the ranks that
+/// share the evaluations), then gathered on every rank, so that all ranks see the same runs and
+/// take the same path. nullptr on one rank.
+eval::Backend* ClusterSharedBackend();
 /// The ranks' agreement to stop (any rank's signal or wall-time budget stops all); empty on one rank.
 std::function<bool(bool)> ClusterAgreement();
 /// For `tune` on several ranks: the search's K independent starts run on min(K, size) groups of

@@ -1,5 +1,7 @@
-// auvtune built with MPI: the ranks of an mpirun job, the campaign's runs handed out by rank 0, and
-// the tune search's starts and scenarios shared out over groups of ranks.
+// auvtune built with MPI: the ranks of an mpirun job, the two back ends of Evaluate() on them (the
+// campaign's runs handed out by rank 0; the tune search's scenarios shared out over a group of
+// ranks) and the tune search's starts on groups of ranks. What crosses between ranks is the
+// binary form of the field tables (io/field_bytes.hpp): run records and start results.
 //
 // Rank 0 keeps the work counter and the rows: its main thread answers requests and receives rows
 // (the only thread that calls MPI: MPI_THREAD_FUNNELED), while its `jobs` threads take runs one at
@@ -21,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "auv/io/field_bytes.hpp"
 #include "auv/parallel.hpp"
 #include "cluster.hpp"
 
@@ -46,27 +49,21 @@ bool LaunchedByMpi() {
   return false;
 }
 
-std::size_t RowSize() { return 3 + MetricTable().size(); }
-
-void Pack(const campaign::Row& r, double* out) {
-  out[0] = static_cast<double>(r.run);
-  out[1] = static_cast<double>(static_cast<int>(r.outcome));
-  out[2] = r.t_end;
-  std::size_t k = 3;
-  for (const MetricInfo& m : MetricTable()) out[k++] = m.Of(r.metrics);
+// records as bytes, one after the other, and back
+std::string Bytes(std::vector<eval::RunRecord>* records) {
+  std::string out;
+  for (eval::RunRecord& r : *records) io::AppendBytes(r, &out);
+  return out;
 }
-
-campaign::Row Unpack(const campaign::Campaign& c, const double* in) {
-  const long run = static_cast<long>(in[0]);
-  campaign::Row r;
-  r.run = run;
-  r.scenario = static_cast<int>(run / static_cast<long>(c.entries.size()));
-  r.entry = static_cast<int>(run % static_cast<long>(c.entries.size()));
-  r.outcome = static_cast<Outcome>(static_cast<int>(in[1]));
-  r.t_end = in[2];
-  std::size_t k = 3;
-  for (const MetricInfo& m : MetricTable()) r.metrics.*m.member = in[k++];
-  return r;
+std::vector<eval::RunRecord> Records(const std::string& bytes) {
+  std::vector<eval::RunRecord> out;
+  const char* p = bytes.data();
+  const char* end = p + bytes.size();
+  while (p < end) {
+    out.emplace_back();
+    io::ReadBytes(&p, end, &out.back());
+  }
+  return out;
 }
 
 [[noreturn]] void Abort(const std::string& message) {
@@ -75,8 +72,7 @@ campaign::Row Unpack(const campaign::Campaign& c, const double* in) {
   std::exit(1);
 }
 
-void Worker(const campaign::Campaign& c, int threads) {
-  const std::size_t rs = RowSize();
+void Worker(int threads, const std::function<eval::RunRecord(long)>& run) {
   while (true) {
     long request = 0;
     MPI_Send(&request, 1, MPI_LONG, 0, kTagRequest, MPI_COMM_WORLD);
@@ -84,10 +80,9 @@ void Worker(const campaign::Campaign& c, int threads) {
     MPI_Recv(range, 2, MPI_LONG, 0, kTagAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (range[0] >= range[1]) return;
     const int n = static_cast<int>(range[1] - range[0]);
-    std::vector<double> buf(static_cast<std::size_t>(n) * rs);
+    std::vector<eval::RunRecord> records(static_cast<std::size_t>(n));
     try {
-      ParallelFor(
-          n, threads, [&](int i) { Pack(campaign::RunOne(c, range[0] + i), &buf[static_cast<std::size_t>(i) * rs]); });
+      ParallelFor(n, threads, [&](int i) { records[static_cast<std::size_t>(i)] = run(range[0] + i); });
     } catch (const std::exception& e) {
       const std::string text = "rank " + std::to_string(g_cluster.rank) + ": " + e.what();
       MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kTagError, MPI_COMM_WORLD);
@@ -95,37 +90,37 @@ void Worker(const campaign::Campaign& c, int threads) {
       MPI_Recv(range, 2, MPI_LONG, 0, kTagAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       std::exit(1);
     }
-    MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, 0, kTagRows, MPI_COMM_WORLD);
+    const std::string bytes = Bytes(&records);
+    MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_CHAR, 0, kTagRows, MPI_COMM_WORLD);
   }
 }
 
-void Root(const campaign::Campaign& c,
-          long first,
+void Root(long first,
+          long count,
           int threads,
-          const campaign::RunOptions& o,
-          const std::function<void(const campaign::Row&)>& sink) {
-  const long total = c.runs();
-  const std::size_t rs = RowSize();
+          const std::function<eval::RunRecord(long)>& run,
+          const std::function<void(eval::RunRecord&&)>& deliver) {
+  const long total = first + count;
   std::mutex mu;
-  long next_run = first;                                            // the first run not yet handed out
-  campaign::RowsInOrder delivered(first, total, sink, o.progress);  // under mu
+  long next_run = first;  // the first run not yet handed out
+  long delivered = 0;     // under mu
   std::string failure;
-  auto deliver = [&delivered](campaign::Row row) { delivered.Add(std::move(row)); };
   // rank 0's own threads take one run at a time
   std::vector<std::thread> local;
   for (int t = 0; t < threads; ++t) {
     local.emplace_back([&] {
       while (true) {
-        long run;
+        long i;
         {
           std::lock_guard<std::mutex> lock(mu);
           if (next_run >= total || !failure.empty()) return;
-          run = next_run++;
+          i = next_run++;
         }
         try {
-          campaign::Row row = campaign::RunOne(c, run);
+          eval::RunRecord r = run(i);
           std::lock_guard<std::mutex> lock(mu);
-          deliver(std::move(row));
+          deliver(std::move(r));
+          ++delivered;
         } catch (const std::exception& e) {
           std::lock_guard<std::mutex> lock(mu);
           if (failure.empty()) failure = std::string("rank 0: ") + e.what();
@@ -135,11 +130,11 @@ void Root(const campaign::Campaign& c,
     });
   }
   int active = g_cluster.size - 1;  // workers not yet told to stop
-  const long chunk = std::max(1, ResolveThreads(o.jobs));
+  const long chunk = std::max(1, threads);
   while (true) {
     {
       std::lock_guard<std::mutex> lock(mu);
-      if (!failure.empty() || (active == 0 && delivered.next() >= total)) break;
+      if (!failure.empty() || (active == 0 && delivered >= count)) break;
     }
     int flag = 0;
     MPI_Status st;
@@ -162,17 +157,21 @@ void Root(const campaign::Campaign& c,
       if (range[0] >= range[1]) --active;
       MPI_Send(range, 2, MPI_LONG, st.MPI_SOURCE, kTagAssign, MPI_COMM_WORLD);
     } else if (st.MPI_TAG == kTagRows) {
-      int count = 0;
-      MPI_Get_count(&st, MPI_DOUBLE, &count);
-      std::vector<double> buf(static_cast<std::size_t>(count));
-      MPI_Recv(buf.data(), count, MPI_DOUBLE, st.MPI_SOURCE, kTagRows, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      int n = 0;
+      MPI_Get_count(&st, MPI_CHAR, &n);
+      std::string bytes(static_cast<std::size_t>(n), '\0');
+      MPI_Recv(bytes.data(), n, MPI_CHAR, st.MPI_SOURCE, kTagRows, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      std::vector<eval::RunRecord> records = Records(bytes);
       std::lock_guard<std::mutex> lock(mu);
-      for (std::size_t k = 0; k + rs <= buf.size(); k += rs) deliver(Unpack(c, &buf[k]));
+      for (eval::RunRecord& r : records) {
+        deliver(std::move(r));
+        ++delivered;
+      }
     } else if (st.MPI_TAG == kTagError) {
-      int count = 0;
-      MPI_Get_count(&st, MPI_CHAR, &count);
-      std::string text(static_cast<std::size_t>(count), '\0');
-      MPI_Recv(text.data(), count, MPI_CHAR, st.MPI_SOURCE, kTagError, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      int n = 0;
+      MPI_Get_count(&st, MPI_CHAR, &n);
+      std::string text(static_cast<std::size_t>(n), '\0');
+      MPI_Recv(text.data(), n, MPI_CHAR, st.MPI_SOURCE, kTagError, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       std::lock_guard<std::mutex> lock(mu);
       failure = text;
       break;
@@ -185,97 +184,6 @@ void Root(const campaign::Campaign& c,
   }
   if (!why.empty()) Abort(why + " (the campaign stops; its rows so far resume with --resume)");
   for (std::thread& t : local) t.join();
-}
-
-// a ScenarioRun as bytes: its numbers, then its two strings (length-prefixed)
-void Append(std::string* out, const void* p, std::size_t n) { out->append(static_cast<const char*>(p), n); }
-void AppendText(std::string* out, const std::string& s) {
-  const std::uint64_t n = s.size();
-  Append(out, &n, sizeof n);
-  out->append(s);
-}
-void PackRun(int index, const tuner::ScenarioRun& r, std::string* out) {
-  const std::int32_t i = index, outcome = static_cast<std::int32_t>(r.outcome), invalid = r.invalid_gains;
-  Append(out, &i, sizeof i);
-  Append(out, &outcome, sizeof outcome);
-  Append(out, &invalid, sizeof invalid);
-  Append(out, &r.t_end, sizeof r.t_end);
-  Append(out, &r.duration, sizeof r.duration);
-  for (const MetricInfo& m : MetricTable()) {
-    const double v = m.Of(r.metrics);
-    Append(out, &v, sizeof v);
-  }
-  Append(out, &r.metrics.samples, sizeof r.metrics.samples);
-  AppendText(out, r.scenario);
-  AppendText(out, r.message);
-}
-template <class T>
-T Take(const char** p) {
-  T v;
-  std::memcpy(&v, *p, sizeof v);
-  *p += sizeof v;
-  return v;
-}
-std::string TakeText(const char** p) {
-  const auto n = Take<std::uint64_t>(p);
-  std::string s(*p, n);
-  *p += n;
-  return s;
-}
-
-template <class T>
-void AppendValue(std::string* out, T v) {
-  Append(out, &v, sizeof v);
-}
-void AppendDoubles(std::string* out, const std::vector<double>& v) {
-  AppendValue<std::uint64_t>(out, v.size());
-  if (!v.empty()) Append(out, v.data(), v.size() * sizeof(double));
-}
-std::vector<double> TakeDoubles(const char** p) {
-  std::vector<double> v(Take<std::uint64_t>(p));
-  if (v.empty()) return v;  // no copy from or to an empty vector's (null) data
-  std::memcpy(v.data(), *p, v.size() * sizeof(double));
-  *p += v.size() * sizeof(double);
-  return v;
-}
-
-// a start's result as bytes, after its index
-void PackStart(int s, const tuner::StartResult& r, std::string* out) {
-  AppendValue<std::int32_t>(out, s);
-  AppendText(out, r.phase);
-  AppendValue<std::int32_t>(out, r.cache_hits);
-  AppendValue<std::int32_t>(out, r.stopped);
-  AppendValue<std::int32_t>(out, r.spent);
-  AppendText(out, r.stop_reason);
-  AppendValue<std::int32_t>(out, r.code);
-  AppendValue<std::int32_t>(out, r.group);
-  AppendValue<std::uint64_t>(out, r.records.size());
-  for (const tuner::EvaluationRecord& e : r.records) {
-    AppendValue<std::int32_t>(out, e.replayed);
-    AppendDoubles(out, e.x);
-    AppendValue<double>(out, e.value.objective);
-    AppendDoubles(out, e.value.constraints);
-    AppendValue<std::int32_t>(out, e.value.failed);
-  }
-}
-tuner::StartResult TakeStart(const char** p) {
-  tuner::StartResult r;
-  r.phase = TakeText(p);
-  r.cache_hits = Take<std::int32_t>(p);
-  r.stopped = Take<std::int32_t>(p) != 0;
-  r.spent = Take<std::int32_t>(p) != 0;
-  r.stop_reason = TakeText(p);
-  r.code = Take<std::int32_t>(p);
-  r.group = Take<std::int32_t>(p);
-  r.records.resize(Take<std::uint64_t>(p));
-  for (tuner::EvaluationRecord& e : r.records) {
-    e.replayed = Take<std::int32_t>(p) != 0;
-    e.x = TakeDoubles(p);
-    e.value.objective = Take<double>(p);
-    e.value.constraints = TakeDoubles(p);
-    e.value.failed = Take<std::int32_t>(p);
-  }
-  return r;
 }
 
 // every rank's bytes, concatenated in rank order, on every rank of `comm`
@@ -297,37 +205,59 @@ std::string AllGather(const std::string& bytes, MPI_Comm comm) {
 
 }  // namespace
 
-tuner::ScenarioRunner ClusterScenarioRunner() {
-  if (g_cluster.size == 1) return {};
-  return [](int count,
-            int threads,
-            const std::function<void(int, tuner::ScenarioRun*)>& run,
-            std::vector<tuner::ScenarioRun>* runs) {
+namespace {
+
+class CampaignBackend final : public eval::Backend {
+ public:
+  bool Run(long first,
+           long count,
+           int threads,
+           const std::function<eval::RunRecord(long)>& run,
+           const std::function<void(eval::RunRecord&&)>& deliver) override {
+    if (g_cluster.root()) {
+      if (count < g_cluster.size) {
+        std::cerr << "auvtune: warning: " << g_cluster.size << " ranks for " << count << " runs: some ranks stay idle\n";
+      }
+      Root(first, count, threads, run, deliver);
+      return true;
+    }
+    Worker(threads, run);
+    return false;
+  }
+};
+
+class SharedBackend final : public eval::Backend {
+ public:
+  bool Run(long first,
+           long count,
+           int threads,
+           const std::function<eval::RunRecord(long)>& run,
+           const std::function<void(eval::RunRecord&&)>& deliver) override {
     int rank = 0, size = 1;
     MPI_Comm_rank(g_eval, &rank);
     MPI_Comm_size(g_eval, &size);
     // this rank's share: i = rank, rank + size, ...
-    std::vector<int> mine;
-    for (int i = rank; i < count; i += size) mine.push_back(i);
-    ParallelFor(static_cast<int>(mine.size()), threads, [&](int k) { run(mine[k], &(*runs)[mine[k]]); });
-    std::string bytes;
-    for (int i : mine) PackRun(i, (*runs)[i], &bytes);
-    const std::string all = AllGather(bytes, g_eval);
-    const char* p = all.data();
-    const char* end = p + all.size();
-    while (p < end) {
-      const int i = Take<std::int32_t>(&p);
-      tuner::ScenarioRun& r = (*runs)[static_cast<std::size_t>(i)];
-      r.outcome = static_cast<Outcome>(Take<std::int32_t>(&p));
-      r.invalid_gains = Take<std::int32_t>(&p) != 0;
-      r.t_end = Take<double>(&p);
-      r.duration = Take<double>(&p);
-      for (const MetricInfo& m : MetricTable()) r.metrics.*m.member = Take<double>(&p);
-      r.metrics.samples = Take<long>(&p);
-      r.scenario = TakeText(&p);
-      r.message = TakeText(&p);
-    }
-  };
+    std::vector<long> mine;
+    for (long i = rank; i < count; i += size) mine.push_back(first + i);
+    std::vector<eval::RunRecord> records(mine.size());
+    ParallelFor(static_cast<int>(mine.size()), threads, [&](int k) {
+      records[static_cast<std::size_t>(k)] = run(mine[static_cast<std::size_t>(k)]);
+    });
+    for (eval::RunRecord& r : Records(AllGather(Bytes(&records), g_eval))) deliver(std::move(r));
+    return true;
+  }
+};
+
+}  // namespace
+
+eval::Backend* ClusterCampaignBackend() {
+  static CampaignBackend backend;
+  return g_cluster.size == 1 ? nullptr : &backend;
+}
+
+eval::Backend* ClusterSharedBackend() {
+  static SharedBackend backend;
+  return g_cluster.size == 1 ? nullptr : &backend;
 }
 
 tuner::StartRunner ClusterStartRunner() {
@@ -352,7 +282,11 @@ tuner::StartRunner ClusterStartRunner() {
       for (int s = color; s < count; s += groups) {
         tuner::StartResult r = run(s);
         r.group = color;
-        if (group_rank == 0) PackStart(s, r, &bytes);
+        if (group_rank == 0) {
+          std::int32_t index = s;
+          bytes.append(reinterpret_cast<const char*>(&index), sizeof index);
+          io::AppendBytes(r, &bytes);
+        }
       }
     } catch (const std::exception& e) {
       Abort("rank " + std::to_string(g_cluster.rank) + ": " + e.what());
@@ -363,8 +297,12 @@ tuner::StartRunner ClusterStartRunner() {
     const char* p = all.data();
     const char* end = p + all.size();
     while (p < end) {
-      const int s = Take<std::int32_t>(&p);
-      out[static_cast<std::size_t>(s)] = TakeStart(&p);
+      std::int32_t s = 0;
+      if (end - p < static_cast<std::ptrdiff_t>(sizeof s)) Abort("the starts' results end early");
+      std::memcpy(&s, p, sizeof s);
+      p += sizeof s;
+      if (s < 0 || s >= count) Abort("a start's result names no start");
+      io::ReadBytes(&p, end, &out[static_cast<std::size_t>(s)]);
     }
     return out;
   };
@@ -399,26 +337,6 @@ bool BuiltWithMpi() { return true; }
 long ShareFromRoot(long value) {
   if (g_cluster.size > 1) MPI_Bcast(&value, 1, MPI_LONG, 0, MPI_COMM_WORLD);
   return value;
-}
-
-void RunCampaignOnCluster(const campaign::Campaign& c,
-                          long first,
-                          const campaign::RunOptions& o,
-                          const std::function<void(const campaign::Row&)>& sink) {
-  if (g_cluster.size == 1) {
-    campaign::RunCampaign(c, first, o, sink);
-    return;
-  }
-  const int threads = ResolveThreads(o.jobs);
-  if (g_cluster.root()) {
-    const long work = c.runs() - first;
-    if (work < g_cluster.size) {
-      std::cerr << "auvtune: warning: " << g_cluster.size << " ranks for " << work << " runs: some ranks stay idle\n";
-    }
-    Root(c, first, threads, o, sink);
-  } else {
-    Worker(c, threads);
-  }
 }
 
 }  // namespace auv::app

@@ -16,15 +16,9 @@ bool BuiltWithMpi() { return false; }
 
 long ShareFromRoot(long value) { return value; }
 
-tuner::ScenarioRunner ClusterScenarioRunner() { return {}; }
+eval::Backend* ClusterCampaignBackend() { return nullptr; }
+eval::Backend* ClusterSharedBackend() { return nullptr; }
 std::function<bool(bool)> ClusterAgreement() { return {}; }
 tuner::StartRunner ClusterStartRunner() { return {}; }
-
-void RunCampaignOnCluster(const campaign::Campaign& c,
-                          long first,
-                          const campaign::RunOptions& o,
-                          const std::function<void(const campaign::Row&)>& sink) {
-  campaign::RunCampaign(c, first, o, sink);
-}
 
 }  // namespace auv::app

@@ -2,19 +2,20 @@
 # and a CMake package, so that a downstream project can
 #   find_package(auvtune REQUIRED COMPONENTS core)   # Eigen alone
 #   target_link_libraries(app PRIVATE auvtune::core)
-# (COMPONENTS fitter, tuner, report add Ceres and NLopt; no COMPONENTS: everything installed).
+# (COMPONENTS eval and campaign need Eigen alone; fitter, tuner, report add Ceres and NLopt; no
+# COMPONENTS: everything installed).
 include(CMakePackageConfigHelpers)
 set(AUVTUNE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/auvtune)
 
-set(_auv_targets auv_io auv_core)
-set(_auv_headers io/include/ core/include/)
+set(_auv_targets auv_io auv_core auv_eval auv_campaign)
+set(_auv_headers io/include/ core/include/ eval/include/ campaign/include/)
 if(AUVTUNE_BUILD_FITTER)
   list(APPEND _auv_targets auv_fitter)
   list(APPEND _auv_headers fitter/include/)
 endif()
 if(AUVTUNE_BUILD_TUNER)
-  list(APPEND _auv_targets auv_tuner auv_campaign)
-  list(APPEND _auv_headers tuner/include/ campaign/include/)
+  list(APPEND _auv_targets auv_tuner)
+  list(APPEND _auv_headers tuner/include/)
 endif()
 if(AUVTUNE_BUILD_APP)
   list(APPEND _auv_targets auv_report auvtune)

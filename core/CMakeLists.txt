@@ -41,7 +41,6 @@ add_library(auv_core
     src/prescribed_performance.cpp
     src/scenario.cpp
     src/simulator.cpp
-    src/suite_run.cpp
     src/trajectory.cpp
     src/waypoint_path.cpp
     src/vehicle_model.cpp

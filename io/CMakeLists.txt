@@ -2,6 +2,7 @@
 # formatting), the one strict JSON reader and writer, and the one file reader and writer.
 # nlohmann-json is included by these sources only; no installed header mentions it.
 add_library(auv_io
+    src/field_bytes.cpp
     src/field_io.cpp
     src/fields.cpp
     src/files.cpp

@@ -19,7 +19,7 @@ add_library(auv_report
 add_library(auvtune::report ALIAS auv_report)
 target_include_directories(auv_report
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(auv_report PUBLIC auvtune::campaign auvtune::tuner auvtune::fitter auvtune::core PRIVATE $<BUILD_INTERFACE:auv_warnings>)
+target_link_libraries(auv_report PUBLIC auvtune::campaign auvtune::tuner auvtune::fitter auvtune::eval auvtune::core PRIVATE $<BUILD_INTERFACE:auv_warnings>)
 set_target_properties(auv_report PROPERTIES EXPORT_NAME report)
 # the git revision is read at configure time (re-run cmake to refresh it)
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -58,10 +58,16 @@ if(AUVTUNE_BUILD_TUNER)
       tuner/optimizer_test.cpp
       tuner/tune_job_test.cpp)
   target_link_libraries(tuner_tests PRIVATE auvtune::tuner)
-  auv_test_executable(campaign_tests
-      campaign/statistics_test.cpp)
-  target_link_libraries(campaign_tests PRIVATE auvtune::campaign)
 endif()
+
+# the evaluation layer and the campaigns stand on the core alone (no NLopt)
+auv_test_executable(eval_tests
+    eval/evaluate_test.cpp
+    eval/field_bytes_test.cpp)
+target_link_libraries(eval_tests PRIVATE auvtune::eval)
+auv_test_executable(campaign_tests
+    campaign/statistics_test.cpp)
+target_link_libraries(campaign_tests PRIVATE auvtune::campaign)
 
 if(AUVTUNE_BUILD_APP)
   # the report library and the command-line tool: the tests run the real executable

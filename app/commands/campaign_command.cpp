@@ -5,11 +5,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "auv/campaign/campaign_job.hpp"
 #include "auv/campaign/campaign_run.hpp"
@@ -40,6 +43,25 @@ std::string Eta(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   std::snprintf(buf, sizeof(buf), "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
   return buf;
+}
+
+// the run an environment variable names, for the tests (-1: none, or the variable is unset)
+long RunNamedBy(const char* variable) {
+  const char* v = std::getenv(variable);
+  return v ? std::strtol(v, nullptr, 10) : -1L;
+}
+
+// the tests' hooks, injected into the runs: AUVTUNE_FAULT_RUN=N makes run N fail as a bad scenario
+// would, on whichever rank or thread reaches it; AUVTUNE_HOLD_RUN=N makes run N wait until the
+// process is killed, so the rows file stops short of it at a known place however fast the machine
+std::function<void(long)> TestHooks() {
+  const long fault = RunNamedBy("AUVTUNE_FAULT_RUN");
+  const long hold = RunNamedBy("AUVTUNE_HOLD_RUN");
+  if (fault < 0 && hold < 0) return {};
+  return [fault, hold](long run) {
+    if (run == fault) throw std::runtime_error("run " + std::to_string(run) + " failed (AUVTUNE_FAULT_RUN)");
+    while (run == hold) std::this_thread::sleep_for(std::chrono::seconds(1));
+  };
 }
 
 // rank 0's outputs: the rows file opened (kept up to its last complete row when resuming, else
@@ -98,8 +120,12 @@ int RunCampaignCommand(const CampaignArgs& a) {
     if (open_failure) std::rethrow_exception(open_failure);
     return static_cast<int>(-first);
   }
+  campaign::RunOptions opt;
+  opt.jobs = a.jobs;
+  opt.backend = ClusterCampaignBackend();
+  opt.before_run = TestHooks();
   if (!cluster.root()) {
-    RunCampaignOnCluster(c, first, campaign::RunOptions{a.jobs, {}}, [](const campaign::Row&) {});
+    campaign::RunCampaign(c, first, opt, [](const campaign::Row&) {});
     return 0;
   }
   const std::string stem = (fs::path(a.out) / c.name).string();
@@ -109,8 +135,6 @@ int RunCampaignCommand(const CampaignArgs& a) {
 
   const bool show = ShowProgress(a.progress, a.quiet);
   const auto t0 = std::chrono::steady_clock::now();
-  campaign::RunOptions opt;
-  opt.jobs = a.jobs;
   if (show) {
     opt.progress = [&](long done, long total) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -119,7 +143,7 @@ int RunCampaignCommand(const CampaignArgs& a) {
       std::fflush(stderr);
     };
   }
-  RunCampaignOnCluster(c, first, opt, [&](const campaign::Row& r) {
+  campaign::RunCampaign(c, first, opt, [&](const campaign::Row& r) {
     const std::string line = campaign::FormatRow(c, r);
     // one write and a flush per row: a kill loses at most the row being written
     if (std::fwrite(line.data(), 1, line.size(), f) != line.size() || std::fflush(f) != 0) {

@@ -12,7 +12,7 @@
 #include "auv/report/paired.hpp"
 #include "auv/report/figures.hpp"
 #include "auv/report/run_report.hpp"
-#include "auv/suite_run.hpp"
+#include "auv/eval/suite_run.hpp"
 #include "commands/command.hpp"
 
 namespace auv::app {
@@ -30,7 +30,7 @@ struct CompareArgs {
 };
 
 // the figures of one table: the runs' figures and its metrics
-report::FigureSet TableFigures(const TableResult& t, const io::Json& table_json) {
+report::FigureSet TableFigures(const eval::TableResult& t, const io::Json& table_json) {
   std::vector<report::LabelledLog> runs;
   for (std::size_t i = 0; i < t.runs.size(); ++i) runs.push_back({t.runs[i].label, &t.logs[i]});
   report::FigureOptions fo;
@@ -45,7 +45,7 @@ report::FigureSet TableFigures(const TableResult& t, const io::Json& table_json)
 int Compare(const CompareArgs& a) {
   if (fs::exists(a.out) && !fs::is_directory(a.out)) throw ConfigError("", "--out", a.out, "is a file, not a folder");
   const Suite suite = LoadSuite(a.suite);  // reads and validates every referenced file
-  CompareOptions opt;
+  eval::CompareOptions opt;
   opt.jobs = a.jobs;
   opt.log_every = a.figures ? 20 : 0;
   if (ShowProgress(a.progress, a.quiet)) {
@@ -55,17 +55,17 @@ int Compare(const CompareArgs& a) {
       std::fflush(stderr);
     };
   }
-  const CompareResult res = RunSuite(suite, opt);
+  const eval::CompareResult res = eval::RunSuite(suite, opt);
   // render everything first, then write: a failure leaves no partial set of files
   std::vector<std::pair<std::string, std::string>> files;
-  std::vector<RunRecord> all;
+  std::vector<eval::LabelledRun> all;
   report::FigureSet figures;
   // the tables depend only on the inputs; what differs between runs (revision, wall times,
   // threads) goes to stamps.json, so that an unchanged result rewrites identical tables
   io::Json stamps = io::Json::Object();
   stamps["suite"] = io::Json(suite.name);
   stamps["tables"] = io::Json::Object();
-  for (const TableResult& t : res.tables) {
+  for (const eval::TableResult& t : res.tables) {
     const std::string stem = (fs::path(a.out) / t.scenario->table).string();
     io::Json table_json = report::TableJson(suite, t, res);
     stamps["tables"][t.scenario->table] = report::SplitStamps(&table_json);
@@ -103,7 +103,7 @@ int Compare(const CompareArgs& a) {
   for (const auto& f : files) std::printf(" %s", f.first.c_str());
   std::printf("\n");
   bool diverged = false;
-  for (const RunRecord& r : all) diverged = diverged || r.outcome != Outcome::kCompleted;
+  for (const eval::LabelledRun& r : all) diverged = diverged || r.outcome != Outcome::kCompleted;
   if (failed_figures > 0) return kExitFailure;
   return diverged ? kExitDiverged : 0;
 }

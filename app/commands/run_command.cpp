@@ -1,6 +1,5 @@
 // `auvtune run`: one controller on one scenario.
 
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -11,7 +10,7 @@
 #include "auv/log_csv.hpp"
 #include "auv/report/figures.hpp"
 #include "auv/report/run_report.hpp"
-#include "auv/suite_run.hpp"
+#include "auv/eval/suite_run.hpp"
 #include "commands/command.hpp"
 
 namespace auv::app {
@@ -58,12 +57,14 @@ int Run(const RunArgs& a) {
   const std::string name = !a.controller.empty() ? a.controller
                            : !a.gains.empty()    ? ControllerOfGainsFile(a.gains).name
                                                  : std::string("los_pid");
-  ControllerInstance ci = MakeController(name, a.gains, sc);
+  ControllerInstance ci = MakeController(name, a.gains, sc);  // bad gains fail before the run
+  eval::Entry entry;
+  entry.label = ci.name();
+  entry.controller = ci.type;
+  entry.gains = ci.gains;
+  entry.gains_source = ci.gains_source;
 
   const Progress progress(sc.name + "/" + ci.name(), ShowProgress(a.progress, a.quiet));
-  SimOptions opt;
-  opt.log_every = a.log_every;
-  if (progress.enabled()) opt.progress = [&progress](double f) { progress(f); };
   // the CSV log streams to its file as the run goes (memory stays flat); the plot needs it in memory
   std::unique_ptr<CsvLogWriter> csv = a.log.empty() ? nullptr : std::make_unique<CsvLogWriter>(a.log);
   Log memory;
@@ -81,31 +82,25 @@ int Run(const RunArgs& a) {
   } both;
   both.a = csv.get();
   both.b = a.plot.empty() ? nullptr : &memory;
-  if (both.a || both.b) opt.log = &both;
 
-  const auto t0 = std::chrono::steady_clock::now();
-  const RolloutResult res = Simulate(sc, ci.controller.get(), opt);
-  RunRecord rec;
-  rec.scenario = sc;
-  rec.controller = ci.type;
-  rec.label = ci.name();
-  rec.gains = ci.gains;
-  rec.gains_source = ci.gains_source;
-  rec.outcome = res.outcome;
-  rec.message = res.message;
-  rec.t_end = res.t_end;
-  rec.metrics = res.metrics;
-  rec.legs = res.legs;
-  rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  eval::EvaluateOptions eo;
+  eo.threads = 1;
+  eo.configure = [&](long, SimOptions* opt) {
+    opt->log_every = a.log_every;
+    if (progress.enabled()) opt->progress = [&progress](double f) { progress(f); };
+    if (both.a || both.b) opt->log = &both;
+  };
+  eval::Evaluation ev = eval::Evaluate({entry}, {&sc}, eo);
+  const eval::LabelledRun rec = eval::Labelled(std::move(ev.records.front()), entry, sc);
 
   if (csv) csv->Commit();
-  if (!a.plot.empty()) WritePlot(a.plot, memory, sc.name + " / " + ci.name() + " (" + OutcomeName(res.outcome) + ")");
+  if (!a.plot.empty()) WritePlot(a.plot, memory, sc.name + " / " + ci.name() + " (" + OutcomeName(rec.outcome) + ")");
   if (!a.report.empty()) io::WriteOutput(a.report, report::RunReportJson(rec).Dump(2) + "\n");
   // the table goes to stderr when standard output carries the log or the report
   std::ostream& out = a.log == "-" || a.report == "-" ? std::cerr : std::cout;
   out << report::MetricsTable({rec});
-  if (res.diverged()) {
-    out << "diverged: " << res.message << "\n";
+  if (rec.diverged()) {
+    out << "diverged: " << rec.message << "\n";
     return kExitDiverged;
   }
   return 0;

@@ -139,7 +139,7 @@ int Tune(const TuneArgs& a) {
   // on several MPI ranks every rank runs the same search (its starts at once on groups of ranks);
   // rank 0 alone writes and reports
   const Cluster& cluster = ThisCluster();
-  opt.runner = ClusterScenarioRunner();
+  opt.backend = ClusterSharedBackend();
   opt.agree = ClusterAgreement();
   opt.run_starts = ClusterStartRunner();
   if (!cluster.root()) opt.checkpoints = CheckpointPolicy{};

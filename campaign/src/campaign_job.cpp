@@ -23,9 +23,9 @@ Campaign ParseCampaign(const std::string& text, const std::string& display_name,
   c.source = display_name;
   c.text = text;
   c.name = file.name;
-  tuner::CheckOutputStem(root.At("name"), c.name);
+  eval::CheckOutputStem(root.At("name"), c.name);
   c.description = file.description;
-  c.scenarios = tuner::ResolveScenarioSet(file.scenarios, root.At("scenarios"), base_dir);
+  c.scenarios = eval::ResolveScenarioSet(file.scenarios, root.At("scenarios"), base_dir);
   if (c.scenarios.empty()) throw root.At("scenarios").Error("{}", "is an empty scenario set");
   if (file.entries.empty()) throw root.At("entries").Error("[]", "must hold at least one entry");
   std::set<std::string> labels;
@@ -43,9 +43,10 @@ Campaign ParseCampaign(const std::string& text, const std::string& display_name,
     } catch (const ConfigError& err) {
       throw err.Within(display_name, at.path);
     }
-    entry.gains_path = e.gains.empty() ? "" : tuner::ResolveReference(base_dir, e.gains);
+    const std::string gains_path = e.gains.empty() ? "" : eval::ResolveReference(base_dir, e.gains);
+    entry.gains_source = gains_path.empty() ? "defaults" : gains_path;
     try {
-      std::unique_ptr<Gains> g = LoadGains(*entry.controller, entry.gains_path);
+      std::unique_ptr<Gains> g = LoadGains(*entry.controller, gains_path);
       entry.gains = std::shared_ptr<const Gains>(std::move(g));
       MakeController(*entry.controller, entry.gains, c.scenarios.front().scenario);
     } catch (const ConfigError& err) {

@@ -1,89 +1,51 @@
 #include "auv/campaign/campaign_run.hpp"
 
-#include <chrono>
-#include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <map>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 #include "auv/config_io.hpp"
 #include "auv/io/hash.hpp"
-#include "auv/parallel.hpp"
 
 namespace auv::campaign {
 namespace {
 
-// the row of run `run` with only its indices set
+// the row of run `run` with only its indices (and its scenario's name and duration) set
 Row Indices(const Campaign& c, long run) {
   const long n_entries = static_cast<long>(c.entries.size());
   Row r;
   r.run = run;
-  r.scenario = static_cast<int>(run / n_entries);
+  r.scenario_index = static_cast<int>(run / n_entries);
   r.entry = static_cast<int>(run % n_entries);
+  const Scenario& sc = c.scenarios[static_cast<std::size_t>(r.scenario_index)].scenario;
+  r.scenario = sc.name;
+  r.duration = sc.sim.duration;
   return r;
 }
 
-// the run an environment variable names, for the tests (-1: none, or the variable is unset)
-long RunNamedBy(const char* variable) {
-  const char* v = std::getenv(variable);
-  return v ? std::strtol(v, nullptr, 10) : -1L;
-}
-
-// fault injection for the tests of failure handling: AUVTUNE_FAULT_RUN=N makes run N fail as a
-// bad scenario would, on whichever rank or thread reaches it
-long FaultRun() {
-  static const long run = RunNamedBy("AUVTUNE_FAULT_RUN");
-  return run;
-}
-
-// for the tests of a killed job: AUVTUNE_HOLD_RUN=N makes run N wait until the process is killed,
-// so the rows file stops short of it at a known place however fast the machine is
-long HoldRun() {
-  static const long run = RunNamedBy("AUVTUNE_HOLD_RUN");
-  return run;
+eval::EvaluateOptions Options(const RunOptions& o) {
+  eval::EvaluateOptions eo;
+  eo.threads = o.jobs;
+  eo.backend = o.backend;
+  eo.progress = o.progress;
+  eo.before_run = o.before_run;
+  return eo;
 }
 
 }  // namespace
 
-Row RunOne(const Campaign& c, long run) {
-  if (run == FaultRun()) throw std::runtime_error("run " + std::to_string(run) + " failed (AUVTUNE_FAULT_RUN)");
-  while (run == HoldRun()) std::this_thread::sleep_for(std::chrono::seconds(1));
-  Row r = Indices(c, run);
-  const Entry& e = c.entries[static_cast<std::size_t>(r.entry)];
-  const Scenario& sc = c.scenarios[static_cast<std::size_t>(r.scenario)].scenario;
-  ControllerInstance ci = MakeController(*e.controller, e.gains, sc, e.gains_path);
-  const RolloutResult res = Simulate(sc, ci.controller.get());
-  r.outcome = res.outcome;
-  r.t_end = res.t_end;
-  r.metrics = res.metrics;
-  return r;
+Row RunOne(const Campaign& c, long run, const RunOptions& o) {
+  return eval::RunOne(c.entries, eval::ScenariosOf(c.scenarios), run, Options(o));
 }
 
-void RowsInOrder::Add(Row row) {
-  pending_.emplace(row.run, std::move(row));
-  for (auto it = pending_.find(next_); it != pending_.end(); it = pending_.find(next_)) {
-    sink_(it->second);
-    pending_.erase(it);
-    ++next_;
-    if (progress_) progress_(next_, total_);
-  }
-}
-
-void RunCampaign(const Campaign& c, long first, const RunOptions& o, const std::function<void(const Row&)>& sink) {
-  const long total = c.runs();
-  if (first >= total) return;
-  std::mutex mu;
-  RowsInOrder rows(first, total, sink, o.progress);
-  ParallelFor(static_cast<int>(total - first), o.jobs, [&](int i) {
-    Row row = RunOne(c, first + i);
-    std::lock_guard<std::mutex> lock(mu);
-    rows.Add(std::move(row));
-  });
+bool RunCampaign(const Campaign& c, long first, const RunOptions& o, const std::function<void(const Row&)>& sink) {
+  eval::EvaluateOptions eo = Options(o);
+  eo.first = first;
+  eo.keep = false;
+  eo.sink = sink;
+  return eval::Evaluate(c.entries, eval::ScenariosOf(c.scenarios), eo).received;
 }
 
 std::vector<std::string> ScenarioParameterNames() {
@@ -115,10 +77,10 @@ std::string RowsPreamble(const Campaign& c) {
 }
 
 std::string FormatRow(const Campaign& c, const Row& r) {
-  std::string s = std::to_string(r.run) + "," + std::to_string(r.scenario) + "," +
+  std::string s = std::to_string(r.run) + "," + std::to_string(r.scenario_index) + "," +
                   c.entries[static_cast<std::size_t>(r.entry)].label + "," + OutcomeName(r.outcome) + "," +
                   FormatNumber(r.t_end);
-  for (double p : ScenarioParameters(c.scenarios[static_cast<std::size_t>(r.scenario)].scenario)) {
+  for (double p : ScenarioParameters(c.scenarios[static_cast<std::size_t>(r.scenario_index)].scenario)) {
     s += "," + FormatNumber(p);
   }
   for (const MetricInfo& m : MetricTable()) s += "," + FormatNumber(m.Of(r.metrics));
@@ -161,18 +123,7 @@ std::vector<Row> ParseRows(const Campaign& c,
       throw ConfigError(path, where, line.substr(0, 80), "must be row " + std::to_string(run) + " of this campaign");
     }
     Row r = Indices(c, run);
-    r.outcome = Outcome::kCompleted;
-    bool known = false;
-    for (Outcome o : {Outcome::kCompleted,
-                      Outcome::kNonFiniteState,
-                      Outcome::kNonFiniteInput,
-                      Outcome::kPitchLimit,
-                      Outcome::kErrorBound}) {
-      if (cells[3] == OutcomeName(o)) {
-        r.outcome = o;
-        known = true;
-      }
-    }
+    const bool known = ParseOutcome(cells[3], &r.outcome);
     char* stop = nullptr;
     r.t_end = std::strtod(cells[4].c_str(), &stop);
     bool numbers = known && stop && *stop == '\0';
@@ -183,7 +134,7 @@ std::vector<Row> ParseRows(const Campaign& c,
       ++k;
     }
     if (!numbers || cells[2] != c.entries[static_cast<std::size_t>(r.entry)].label ||
-        cells[1] != std::to_string(r.scenario)) {
+        cells[1] != std::to_string(r.scenario_index)) {
       throw ConfigError(path, where, line.substr(0, 80), "must be row " + std::to_string(run) + " of this campaign");
     }
     rows.push_back(r);

@@ -11,7 +11,7 @@ std::vector<std::vector<double>> MetricByEntry(const Campaign& c, const std::vec
   std::vector<std::vector<double>> v(c.entries.size(),
                                      std::vector<double>(c.scenarios.size(), std::numeric_limits<double>::quiet_NaN()));
   for (const Row& r : rows) {
-    if (r.outcome == Outcome::kCompleted) v[r.entry][r.scenario] = m.Of(r.metrics);
+    if (r.outcome == Outcome::kCompleted) v[r.entry][r.scenario_index] = m.Of(r.metrics);
   }
   return v;
 }

@@ -46,20 +46,16 @@ State InitialState::ToState() const {
   return x;
 }
 
-const char* OutcomeName(Outcome o) {
-  switch (o) {
-    case Outcome::kCompleted:
-      return "completed";
-    case Outcome::kNonFiniteState:
-      return "diverged_non_finite_state";
-    case Outcome::kNonFiniteInput:
-      return "diverged_non_finite_input";
-    case Outcome::kPitchLimit:
-      return "diverged_pitch_limit";
-    case Outcome::kErrorBound:
-      return "diverged_error_bound";
+const char* OutcomeName(Outcome o) { return kOutcomeNames[static_cast<std::size_t>(o)]; }
+
+bool ParseOutcome(const std::string& name, Outcome* o) {
+  for (std::size_t i = 0; i < kOutcomeNames.size(); ++i) {
+    if (name == kOutcomeNames[i]) {
+      *o = static_cast<Outcome>(i);
+      return true;
+    }
   }
-  return "unknown";
+  return false;
 }
 
 std::vector<std::string> PlantLogColumns(const Plant& plant, const SensorParams& sensors) {

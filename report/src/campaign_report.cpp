@@ -54,8 +54,7 @@ Json CampaignJson(const campaign::Campaign& c, const campaign::CampaignSummary& 
     }
     j["entries"].Push(Json::Object({{"label", Json(es.label)},
                                     {"controller", Json(c.entries[e].controller->name)},
-                                    {"gains_source", Json(c.entries[e].gains_path.empty() ? "defaults"
-                                                                                          : c.entries[e].gains_path)},
+                                    {"gains_source", Json(c.entries[e].gains_source)},
                                     {"runs", Json(es.runs)},
                                     {"completed", Json(es.completed)},
                                     {"divergence_rate", IntervalJson(es.divergence_rate)},
@@ -126,7 +125,7 @@ FigureSet CampaignFigures(const campaign::Campaign& c,
   const std::vector<std::string> names = campaign::ScenarioParameterNames();
   for (std::size_t k = 0; k < names.size(); ++k) {
     std::vector<double> v;
-    for (const tuner::JobScenario& js : c.scenarios) v.push_back(campaign::ScenarioParameters(js.scenario)[k]);
+    for (const eval::SetScenario& js : c.scenarios) v.push_back(campaign::ScenarioParameters(js.scenario)[k]);
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
     if (std::isfinite(*lo) && std::isfinite(*hi) && *hi > *lo) params.emplace_back(names[k], v);
   }

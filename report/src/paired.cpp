@@ -19,21 +19,21 @@ double Median(std::vector<double> x) {
   return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
 }
 
-std::string LabelOf(const RunRecord& r) { return r.label.empty() ? r.controller->name : r.label; }
+std::string LabelOf(const eval::LabelledRun& r) { return r.label.empty() ? r.controller->name : r.label; }
 
 }  // namespace
 
-std::vector<std::string> SuiteLabels(const CompareResult& result) {
+std::vector<std::string> SuiteLabels(const eval::CompareResult& result) {
   std::vector<std::string> labels;
-  for (const TableResult& t : result.tables) {
-    for (const RunRecord& r : t.runs) {
+  for (const eval::TableResult& t : result.tables) {
+    for (const eval::LabelledRun& r : t.runs) {
       if (std::find(labels.begin(), labels.end(), LabelOf(r)) == labels.end()) labels.push_back(LabelOf(r));
     }
   }
   return labels;
 }
 
-std::vector<PairedComparison> PairedComparisons(const CompareResult& result) {
+std::vector<PairedComparison> PairedComparisons(const eval::CompareResult& result) {
   const std::vector<std::string> labels = SuiteLabels(result);
   std::vector<PairedComparison> out;
   for (std::size_t i = 0; i < labels.size(); ++i) {
@@ -42,9 +42,9 @@ std::vector<PairedComparison> PairedComparisons(const CompareResult& result) {
       for (const MetricInfo& m : MetricTable()) {
         PairedMetric pm{m.name};
         std::vector<double> diffs;
-        for (const TableResult& t : result.tables) {
-          const RunRecord* a = t.Find(labels[i]);
-          const RunRecord* b = t.Find(labels[j]);
+        for (const eval::TableResult& t : result.tables) {
+          const eval::LabelledRun* a = t.Find(labels[i]);
+          const eval::LabelledRun* b = t.Find(labels[j]);
           if (!a || !b) continue;
           const double x = m.Of(a->metrics), y = m.Of(b->metrics);
           if (!std::isfinite(x) || !std::isfinite(y)) continue;
@@ -63,16 +63,16 @@ std::vector<PairedComparison> PairedComparisons(const CompareResult& result) {
   return out;
 }
 
-Json PairedJson(const std::string& suite, const CompareResult& result) {
+Json PairedJson(const std::string& suite, const eval::CompareResult& result) {
   Json j = Json::Object();
   std::string resolved = suite;
-  for (const TableResult& t : result.tables) resolved += "|" + t.scenario->table;
+  for (const eval::TableResult& t : result.tables) resolved += "|" + t.scenario->table;
   StampReport("paired", resolved, 0.0, &j);
   j.Erase("git_revision");  // deterministic: depends only on the tables
   j.Erase("wall_time_s");
   j["suite"] = Json(suite);
   Json scenarios = Json::Array();
-  for (const TableResult& t : result.tables) scenarios.Push(Json(t.scenario->table));
+  for (const eval::TableResult& t : result.tables) scenarios.Push(Json(t.scenario->table));
   j["scenarios"] = scenarios;
   j["labels"] = Json(SuiteLabels(result));
   j["pairs"] = Json::Array();
@@ -92,7 +92,7 @@ Json PairedJson(const std::string& suite, const CompareResult& result) {
   return j;
 }
 
-std::string PairedMarkdown(const std::string& suite, const CompareResult& result) {
+std::string PairedMarkdown(const std::string& suite, const eval::CompareResult& result) {
   std::string md = "# Suite " + suite + ": paired comparison over its " + std::to_string(result.tables.size()) +
                    " scenarios\n\n";
   md +=

@@ -10,14 +10,14 @@ namespace auv::report {
 
 using io::Json;
 
-std::string ResolvedRunConfig(const RunRecord& r) {
-  return ScenarioJson(r.scenario).Dump() + r.controller->name + GainsJson(*r.controller, *r.gains).Dump();
+std::string ResolvedRunConfig(const eval::LabelledRun& r) {
+  return ScenarioJson(r.believed).Dump() + r.controller->name + GainsJson(*r.controller, *r.gains).Dump();
 }
 
-Json RunReportJson(const RunRecord& r) {
+Json RunReportJson(const eval::LabelledRun& r) {
   Json j = Json::Object();
   StampReport("run", ResolvedRunConfig(r), r.wall_time_s, &j);
-  j["scenario"] = ScenarioJson(r.scenario);
+  j["scenario"] = ScenarioJson(r.believed);
   j["controller"] = Json(r.controller->name);
   j["label"] = Json(r.label.empty() ? r.controller->name : r.label);
   j["gains"] = GainsJson(*r.controller, *r.gains);
@@ -46,7 +46,7 @@ Json RunReportJson(const RunRecord& r) {
   return j;
 }
 
-std::string MetricsTable(const std::vector<RunRecord>& records) {
+std::string MetricsTable(const std::vector<eval::LabelledRun>& records) {
   char cell[64];
   std::string out;
   std::snprintf(cell, sizeof(cell), "%-10s %-14s", "scenario", "control");
@@ -56,11 +56,11 @@ std::string MetricsTable(const std::vector<RunRecord>& records) {
     out += cell;
   }
   out += "  outcome\n";
-  for (const RunRecord& r : records) {
+  for (const eval::LabelledRun& r : records) {
     std::snprintf(cell,
                   sizeof(cell),
                   "%-10s %-14s",
-                  r.scenario.name.c_str(),
+                  r.believed.name.c_str(),
                   (r.label.empty() ? r.controller->name : r.label).c_str());
     out += cell;
     for (const MetricInfo& m : MetricTable()) {

@@ -245,7 +245,7 @@ std::string TuneSummaryMarkdown(const TuneJob& job, const TuneResult& r) {
   }
   if (!job.validation.empty()) {
     md << "\nValidation scenarios:\n\n";
-    for (const tuner::JobScenario& s : job.validation) md << "- `" << s.scenario.name << "`: " << s.origin << "\n";
+    for (const eval::SetScenario& s : job.validation) md << "- `" << s.scenario.name << "`: " << s.origin << "\n";
   }
   return md.str();
 }

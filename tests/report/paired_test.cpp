@@ -13,15 +13,15 @@ namespace {
 
 // four scenarios; label a's E_2 minus b's: -1, -2, +3, and a tie; c runs on the first two only, and
 // diverges before its window on the second (e_l null)
-CompareResult Constructed(std::vector<SuiteScenario>* scenarios) {
+eval::CompareResult Constructed(std::vector<SuiteScenario>* scenarios) {
   scenarios->resize(4);
-  CompareResult res;
+  eval::CompareResult res;
   const double a[] = {1, 2, 6, 4}, b[] = {2, 4, 3, 4};
   for (int s = 0; s < 4; ++s) {
     (*scenarios)[s].table = "s" + std::to_string(s);
-    TableResult t;
+    eval::TableResult t;
     t.scenario = &(*scenarios)[s];
-    RunRecord ra, rb;
+    eval::LabelledRun ra, rb;
     ra.controller = rb.controller = &FindControllerType("gappc");
     ra.label = "a";
     rb.label = "b";
@@ -29,7 +29,7 @@ CompareResult Constructed(std::vector<SuiteScenario>* scenarios) {
     rb.metrics.E_2 = b[s];
     t.runs = {ra, rb};
     if (s < 2) {
-      RunRecord rc = ra;
+      eval::LabelledRun rc = ra;
       rc.label = "c";
       rc.metrics.E_2 = 0.5;
       rc.metrics.e_l = s == 0 ? 0.1 : std::nan("");
@@ -49,7 +49,7 @@ const PairedMetric& Find(const PairedComparison& pc, const std::string& metric) 
 
 TEST(PairedTest, CountsWinsAndTiesAndTakesTheMedianOfThePairedDifferences) {
   std::vector<SuiteScenario> scenarios;
-  const CompareResult res = Constructed(&scenarios);
+  const eval::CompareResult res = Constructed(&scenarios);
   EXPECT_EQ(SuiteLabels(res), (std::vector<std::string>{"a", "b", "c"}));
   const std::vector<PairedComparison> pairs = PairedComparisons(res);
   ASSERT_EQ(pairs.size(), 3u);  // (a, b), (a, c), (b, c)
@@ -71,7 +71,7 @@ TEST(PairedTest, CountsWinsAndTiesAndTakesTheMedianOfThePairedDifferences) {
 
 TEST(PairedTest, ThePairedReportHoldsEveryPairAndNoStamps) {
   std::vector<SuiteScenario> scenarios;
-  const CompareResult res = Constructed(&scenarios);
+  const eval::CompareResult res = Constructed(&scenarios);
   const io::Json j = PairedJson("constructed", res);
   EXPECT_EQ(j.member("report").string(), "paired");
   EXPECT_EQ(j.member("pairs").size(), 3u);

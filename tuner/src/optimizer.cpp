@@ -12,6 +12,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "auv/random.hpp"
+
 namespace auv::tuner {
 
 namespace {

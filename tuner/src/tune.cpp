@@ -46,36 +46,20 @@ double Elapsed(std::chrono::steady_clock::time_point t0) {
 
 std::vector<ScenarioRun> RunGains(const TuneJob& job,
                                   const Gains& gains,
-                                  const std::vector<JobScenario>& set,
+                                  const std::vector<eval::SetScenario>& set,
                                   int threads,
-                                  const ScenarioRunner* runner) {
-  std::vector<ScenarioRun> runs(set.size());
-  const auto run = [&](int i, ScenarioRun* out) {
-    const Scenario& sc = set[i].scenario;
-    ScenarioRun& r = *out;
-    r.scenario = sc.name;
-    r.duration = sc.sim.duration;
-    std::unique_ptr<Controller> controller;
-    try {
-      controller = job.controller->make(gains, ContextOf(sc));
-    } catch (const ConfigError& e) {
-      // gains inside the box can still break a cross-field rule: a finite, recorded failure
-      r.invalid_gains = true;
-      r.message = e.what();
-      r.metrics.e_l = r.metrics.e_b = r.metrics.E_2 = std::nan("");
-      return;
-    }
-    const RolloutResult res = Simulate(sc, controller.get());
-    r.outcome = res.outcome;
-    r.message = res.message;
-    r.t_end = res.t_end;
-    r.metrics = res.metrics;
-  };
-  if (runner && *runner) {
-    (*runner)(static_cast<int>(set.size()), threads, run, &runs);
-  } else {
-    ParallelFor(static_cast<int>(set.size()), threads, [&](int i) { run(i, &runs[i]); });
-  }
+                                  eval::Backend* backend) {
+  eval::Entry entry;
+  entry.label = job.controller->name;
+  entry.controller = job.controller;
+  entry.gains = std::shared_ptr<const Gains>(std::shared_ptr<const Gains>(), &gains);  // not owned
+  eval::EvaluateOptions o;
+  o.threads = threads;
+  o.backend = backend;
+  o.invalid_gains = eval::InvalidGains::kRecord;
+  eval::Evaluation ev = eval::Evaluate({entry}, eval::ScenariosOf(set), o);
+  std::vector<ScenarioRun> runs(ev.records.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) static_cast<eval::RunRecord&>(runs[i]) = std::move(ev.records[i]);
   return runs;
 }
 
@@ -105,10 +89,10 @@ std::vector<double> Normalizers(const TuneJob& job, const std::vector<ScenarioRu
 TuneObjective::TuneObjective(const TuneJob& job,
                              int threads,
                              std::vector<ScenarioRun> start_runs,
-                             const ScenarioRunner* runner)
+                             eval::Backend* backend)
     : job_(job),
       threads_(threads),
-      runner_(runner),
+      backend_(backend),
       start_runs_(std::move(start_runs)),
       normalizers_(Normalizers(job, start_runs_)) {}
 
@@ -188,7 +172,7 @@ PointValue TuneObjective::operator()(const std::vector<double>& unit_x) const {
 
 void TuneObjective::RunTraining(const std::vector<double>& values) const {
   const std::unique_ptr<Gains> gains = job_.GainsWith(values);
-  last_runs_ = RunGains(job_, *gains, job_.training, threads_, runner_);
+  last_runs_ = RunGains(job_, *gains, job_.training, threads_, backend_);
 }
 
 PointValue TuneObjective::AtValues(const std::vector<double>& values) const {
@@ -206,7 +190,7 @@ std::vector<GainsEvaluation> EvaluateResults(const TuneJob& job,
                                              const std::vector<ScenarioRun>& start_runs,
                                              const std::vector<double>& best_values,
                                              int threads,
-                                             const ScenarioRunner* runner) {
+                                             eval::Backend* backend) {
   std::vector<std::pair<std::string, std::shared_ptr<const Gains>>> gains = {
       {"start", job.start_gains}, {"tuned", std::shared_ptr<const Gains>(job.GainsWith(best_values))}};
   for (const ReferenceGains& r : job.references) gains.emplace_back(r.label, r.gains);
@@ -217,10 +201,10 @@ std::vector<GainsEvaluation> EvaluateResults(const TuneJob& job,
     e.label = label;
     e.gains = g;
     // the start gains' training runs were simulated before the search (they fixed the normalizers)
-    e.training = label == "start" ? start_runs : RunGains(job, *g, job.training, threads, runner);
+    e.training = label == "start" ? start_runs : RunGains(job, *g, job.training, threads, backend);
     e.training_value = objective.Evaluate(&e.training);
     if (!job.validation.empty()) {
-      e.validation = RunGains(job, *g, job.validation, threads, runner);
+      e.validation = RunGains(job, *g, job.validation, threads, backend);
       if (label == "start") start_validation = e.validation;
       e.validation_value = objective.Evaluate(&e.validation, &start_validation);
     }
@@ -237,9 +221,9 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
   out.threads = ResolveThreads(options.threads);
 
   // the starting gains fix the normalizers
-  const ScenarioRunner* runner = options.runner ? &options.runner : nullptr;
-  const std::vector<ScenarioRun> start_runs = RunGains(job, *job.start_gains, job.training, out.threads, runner);
-  const TuneObjective objective(job, out.threads, start_runs, runner);
+  eval::Backend* backend = options.backend;
+  const std::vector<ScenarioRun> start_runs = RunGains(job, *job.start_gains, job.training, out.threads, backend);
+  const TuneObjective objective(job, out.threads, start_runs, backend);
   out.normalizers = objective.normalizers();
 
   OptimizationProblem problem;
@@ -293,7 +277,7 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
                     "Best so far (interrupted after " + std::to_string(out.search.evaluations) + " evaluations).");
     return out;
   }
-  out.evaluations = EvaluateResults(job, objective, start_runs, out.best_values, out.threads, runner);
+  out.evaluations = EvaluateResults(job, objective, start_runs, out.best_values, out.threads, backend);
   out.wall_time_s = options.elapsed_before_s + Elapsed(t0);
   return out;
 }

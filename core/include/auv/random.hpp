@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <random>
 
 namespace auv {
 
@@ -122,5 +123,9 @@ class Rng {
   static std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::uint64_t s_[4];
 };
+
+/// Uniform in [0, 1) from the top 53 bits of one draw: the same sequence on every platform (the
+/// std:: distributions are implementation-defined). Used for random starts and generated scenarios.
+inline double Uniform01(std::mt19937_64* rng) { return static_cast<double>((*rng)() >> 11) * 0x1.0p-53; }
 
 }  // namespace auv

@@ -2,6 +2,7 @@
 /// @file simulator.hpp
 /// The closed loop: the only place where plant, integrator, controller and reference meet.
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -64,7 +65,16 @@ struct InitialState {
 
 /// How a run ended. Anything but kCompleted is a divergence, reported as data.
 enum class Outcome { kCompleted, kNonFiniteState, kNonFiniteInput, kPitchLimit, kErrorBound };
+/// The outcomes' names in files and reports, in enum order (the one list: readers, writers and
+/// the schema take them from here).
+constexpr std::array<const char*, 5> kOutcomeNames{"completed",
+                                                   "diverged_non_finite_state",
+                                                   "diverged_non_finite_input",
+                                                   "diverged_pitch_limit",
+                                                   "diverged_error_bound"};
 const char* OutcomeName(Outcome o);
+/// The outcome of that name; false when there is none.
+bool ParseOutcome(const std::string& name, Outcome* o);
 
 struct SimOptions {
   LogSink* log{nullptr};  // receives the log rows (e.g. a Log in memory, or a CSV file as it grows)

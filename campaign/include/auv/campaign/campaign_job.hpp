@@ -12,7 +12,8 @@
 #include "auv/controller_registry.hpp"
 #include "auv/gains.hpp"
 #include "auv/metrics.hpp"
-#include "auv/tuner/tune_job.hpp"
+#include "auv/eval/evaluate.hpp"
+#include "auv/eval/scenario_set.hpp"
 
 namespace auv::campaign {
 
@@ -49,7 +50,7 @@ struct StatisticsSpec {
 struct CampaignFile {
   std::string name, description;
   std::vector<EntrySpec> entries;
-  tuner::ScenarioSetSpec scenarios;
+  eval::ScenarioSetSpec scenarios;
   std::vector<std::string> metrics{"e_l", "e_b", "E_2", "L2_tau1", "L2_tau23"};
   StatisticsSpec statistics;
 
@@ -67,19 +68,15 @@ struct CampaignFile {
   }
 };
 
-struct Entry {
-  std::string label;
-  const ControllerType* controller{nullptr};
-  std::string gains_path;  // "" = the controller's defaults
-  std::shared_ptr<const Gains> gains;
-};
+/// A labelled controller with its gains: an entry of the campaign's evaluation.
+using Entry = eval::Entry;
 
 /// A resolved campaign: entries with their gains, the scenarios, the summarised metrics.
 struct Campaign {
   CampaignFile file;
   std::string name, description, source, text;
   std::vector<Entry> entries;
-  std::vector<tuner::JobScenario> scenarios;
+  std::vector<eval::SetScenario> scenarios;
   std::vector<const MetricInfo*> metrics;
   BootstrapOptions bootstrap;
 

@@ -7,14 +7,14 @@
 
 #include "auv/io/json.hpp"
 #include "auv/suite.hpp"
-#include "auv/suite_run.hpp"
+#include "auv/eval/suite_run.hpp"
 
 namespace auv::report {
 
 /// Markdown of one table (deterministic: no timings).
-std::string TableMarkdown(const Suite& suite, const TableResult& table);
+std::string TableMarkdown(const Suite& suite, const eval::TableResult& table);
 /// The stamped JSON of one table: runs, paper values, improvements, claims (with timings).
-io::Json TableJson(const Suite& suite, const TableResult& table, const CompareResult& all);
+io::Json TableJson(const Suite& suite, const eval::TableResult& table, const eval::CompareResult& all);
 /// Moves what differs between two runs of the same inputs out of a compare report: the git
 /// revision, the wall times (the suite's and each run's) and the thread count. Returns them as an
 /// object; what is left depends only on the inputs (compare writes the stamps to stamps.json).

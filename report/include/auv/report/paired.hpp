@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "auv/io/json.hpp"
-#include "auv/suite_run.hpp"
+#include "auv/eval/suite_run.hpp"
 
 namespace auv::report {
 
@@ -27,11 +27,11 @@ struct PairedComparison {
 };
 
 /// The labels in order of first appearance, and every pair of them (a before b).
-std::vector<std::string> SuiteLabels(const CompareResult& result);
-std::vector<PairedComparison> PairedComparisons(const CompareResult& result);
+std::vector<std::string> SuiteLabels(const eval::CompareResult& result);
+std::vector<PairedComparison> PairedComparisons(const eval::CompareResult& result);
 
 /// The paired comparisons as a report (kind "paired"; deterministic, no stamps) and as Markdown.
-io::Json PairedJson(const std::string& suite, const CompareResult& result);
-std::string PairedMarkdown(const std::string& suite, const CompareResult& result);
+io::Json PairedJson(const std::string& suite, const eval::CompareResult& result);
+std::string PairedMarkdown(const std::string& suite, const eval::CompareResult& result);
 
 }  // namespace auv::report

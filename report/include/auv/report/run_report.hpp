@@ -7,15 +7,15 @@
 #include <vector>
 
 #include "auv/io/json.hpp"
-#include "auv/suite_run.hpp"
+#include "auv/eval/suite_run.hpp"
 
 namespace auv::report {
 
 /// The resolved configuration of a run, as hashed into its "config_hash".
-std::string ResolvedRunConfig(const RunRecord& record);
+std::string ResolvedRunConfig(const eval::LabelledRun& record);
 /// The stamped run report: scenario, controller, label, gains, outcome, metrics, wall time.
-io::Json RunReportJson(const RunRecord& record);
+io::Json RunReportJson(const eval::LabelledRun& record);
 /// Fixed-width text table of runs (one row per run, the metrics of the metrics table).
-std::string MetricsTable(const std::vector<RunRecord>& records);
+std::string MetricsTable(const std::vector<eval::LabelledRun>& records);
 
 }  // namespace auv::report

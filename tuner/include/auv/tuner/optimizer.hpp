@@ -34,6 +34,12 @@ struct PointValue {
   int failed{0};                    // runs behind the value that diverged or could not start (for reports)
   /// Sum of the positive parts of the constraints.
   double Violation() const;
+  /// The fields (the binary form the MPI ranks exchange).
+  void VisitFields(FieldVisitor& v) {
+    v.Field("objective", &objective, AnyFinite(), "-", "objective");
+    v.Field("constraints", &constraints, AnyFinite(), "-", "constraint values");
+    v.Field("failed", &failed, AtLeast(0), "-", "runs that diverged or could not start");
+  }
 };
 
 /// Minimise `evaluate` over [0, 1]^dimension subject to its constraints.
@@ -173,6 +179,13 @@ struct EvaluationRecord {
   std::vector<double> x;  // unit-cube point
   PointValue value;
   bool replayed{false};  // answered from the replay record (not evaluated in this run)
+  void VisitFields(FieldVisitor& v) {
+    v.Field("index", &index, AtLeast(0), "-", "evaluation number");
+    v.Field("phase", &phase, AtLeast(0), "-", "phase of the evaluation");
+    v.Field("x", &x, Closed(0.0, 1.0), "-", "unit-cube point");
+    v.Object("value", &value, "Point value", "objective and constraints");
+    v.Flag("replayed", &replayed, "answered from the replay record");
+  }
 };
 
 struct OptimizeResult {
@@ -199,6 +212,17 @@ struct StartResult {
   std::string stop_reason;
   int code{0};   // NLopt's result code (0: not run)
   int group{0};  // the group of processes that ran it (set by a distributed StartRunner)
+  /// The fields (the binary form the MPI ranks exchange).
+  void VisitFields(FieldVisitor& v) {
+    v.Text("phase", &phase, "what the start ran");
+    v.Objects("records", &records, "Evaluation record", "its evaluations");
+    v.Field("cache_hits", &cache_hits, AtLeast(0), "-", "points answered from the cache");
+    v.Flag("stopped", &stopped, "stopped on request or by the budget");
+    v.Flag("spent", &spent, "used its whole budget");
+    v.Text("stop_reason", &stop_reason, "why it stopped");
+    v.Field("code", &code, AnyFinite(), "-", "NLopt's result code");
+    v.Field("group", &group, AtLeast(0), "-", "group of processes that ran it");
+  }
 };
 
 /// Runs the starts: returns run(s) for s in [0, count), in start order. A distributed runner (MPI)
@@ -235,10 +259,6 @@ std::string LocalAlgorithmNames();
 /// Runs the search. Throws std::invalid_argument on bad options; never throws for a bad point
 /// (the problem must return finite values).
 OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions& options, const SearchHooks& hooks);
-
-/// Uniform in [0, 1) from the top 53 bits of one draw: the same sequence on every platform (the
-/// std:: distributions are implementation-defined). Used for random starts and generated scenarios.
-inline double Uniform01(std::mt19937_64* rng) { return static_cast<double>((*rng)() >> 11) * 0x1.0p-53; }
 
 /// Is `a` a better result than `b`? Feasible beats infeasible; then lower objective (feasible) or
 /// lower violation (infeasible).

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "auv/eval/evaluate.hpp"
 #include "auv/io/json.hpp"
 #include "auv/simulator.hpp"
 #include "auv/tuner/checkpoint.hpp"
@@ -24,32 +25,19 @@
 
 namespace auv::tuner {
 
-/// One simulated scenario of an evaluation.
-struct ScenarioRun {
-  std::string scenario;
-  Outcome outcome{Outcome::kCompleted};
-  bool invalid_gains{false};  // the gains failed the controller's validation (scored as diverged at t = 0)
-  std::string message;
-  double t_end{0};     // s, last sample
-  double duration{0};  // s, the scenario's planned duration
-  Metrics metrics;
+/// One simulated scenario of an evaluation, scored (Score).
+struct ScenarioRun : eval::RunRecord {
   double score{0};
-  bool completed() const { return outcome == Outcome::kCompleted && !invalid_gains; }
 };
 
-/// Runs `count` simulations, run(i, &(*runs)[i]) for every i (runs is sized by the caller), on
-/// `threads` threads. A distributed runner (MPI) runs a share of them on this process and gathers
-/// the others, as long as every process ends with every run.
-using ScenarioRunner = std::function<void(
-    int count, int threads, const std::function<void(int, ScenarioRun*)>& run, std::vector<ScenarioRun>* runs)>;
-
-/// Simulates `gains` (of job.controller) on every scenario of `set`, on `threads` threads (through
-/// `runner` when given).
+/// Simulates `gains` (of job.controller) on every scenario of `set` through Evaluate(), on
+/// `threads` threads (through `backend` when given, e.g. MPI ranks that all receive every run).
+/// Gains that break a cross-field rule give a recorded failure (invalid_gains), not an error.
 std::vector<ScenarioRun> RunGains(const TuneJob& job,
                                   const Gains& gains,
-                                  const std::vector<JobScenario>& set,
+                                  const std::vector<eval::SetScenario>& set,
                                   int threads,
-                                  const ScenarioRunner* runner = nullptr);
+                                  eval::Backend* backend = nullptr);
 
 /// The job's objective over the unit cube; also the scorer of reported runs.
 class TuneObjective {
@@ -58,7 +46,7 @@ class TuneObjective {
   TuneObjective(const TuneJob& job,
                 int threads,
                 std::vector<ScenarioRun> start_runs,
-                const ScenarioRunner* runner = nullptr);
+                eval::Backend* backend = nullptr);
   /// Runs the training set at the gains of `unit_x`; the runs are kept until the next call.
   /// Returns the value the search sees (SearchValue).
   PointValue operator()(const std::vector<double>& unit_x) const;
@@ -81,7 +69,7 @@ class TuneObjective {
   void RunTraining(const std::vector<double>& values) const;  // simulates the training set into last_runs_
   const TuneJob& job_;
   int threads_;
-  const ScenarioRunner* runner_;
+  eval::Backend* backend_;
   std::vector<ScenarioRun> start_runs_;
   std::vector<double> normalizers_;
   mutable std::vector<ScenarioRun> last_runs_;  // written by operator() (called from the search thread only)
@@ -110,9 +98,10 @@ struct TuneOptions {
   /// Where checkpoints go (empty paths: none); written every job.checkpoint_every evaluations and
   /// when the search is stopped on request.
   CheckpointPolicy checkpoints;
-  /// A search replicated on MPI ranks: who runs the scenarios of an evaluation, and how the ranks
-  /// agree to stop (SearchHooks::agree). Empty: this process alone.
-  ScenarioRunner runner;
+  /// A search replicated on MPI ranks: who runs the scenarios of an evaluation (every rank must
+  /// receive every run), and how the ranks agree to stop (SearchHooks::agree). Empty: this
+  /// process alone.
+  eval::Backend* backend{nullptr};
   std::function<bool(bool)> agree;
   /// Runs the search's independent starts (SearchHooks::run_starts), e.g. on groups of MPI ranks.
   StartRunner run_starts;

@@ -1,7 +1,7 @@
 #pragma once
 /// @file suite_run.hpp
-/// Runs: one controller on one scenario, recorded as data (RunRecord), and every controller of a
-/// suite on every scenario of it, in parallel and deterministic (RunSuite, for `auvtune compare`).
+/// A suite's evaluation (`auvtune compare`): every controller of the suite on every scenario of it,
+/// through Evaluate(), each run kept with what was run (LabelledRun) for the reports.
 
 #include <functional>
 #include <memory>
@@ -9,27 +9,24 @@
 #include <vector>
 
 #include "auv/controller_registry.hpp"
+#include "auv/eval/evaluate.hpp"
 #include "auv/log.hpp"
 #include "auv/scenario.hpp"
-#include "auv/simulator.hpp"
 #include "auv/suite.hpp"
 
-namespace auv {
+namespace auv::eval {
 
-/// One finished run: what was simulated with what, and how it ended.
-struct RunRecord {
-  Scenario scenario;  // as the controller believed it (its nominal model)
+/// A run with what it ran: the record, the entry, and the scenario as the controller believed it.
+struct LabelledRun : RunRecord {
+  Scenario believed;  // the scenario with the entry's nominal model
   const ControllerType* controller{nullptr};
   std::string label;                   // row name in a suite (default: the controller name)
   std::shared_ptr<const Gains> gains;  // the effective gains
   std::string gains_source;            // file or "defaults"
-  Outcome outcome{Outcome::kCompleted};
-  std::string message;  // divergence reason
-  double t_end{0};      // s
-  Metrics metrics;
-  std::vector<LegMetrics> legs;  // the track metrics of each leg
-  double wall_time_s{0};  // s, wall-clock time of the simulation
 };
+
+/// The record `r` of entry `e` on scenario `s`, labelled.
+LabelledRun Labelled(RunRecord r, const Entry& e, const Scenario& s);
 
 struct CompareOptions {
   int jobs{0};       // worker threads; 0: one per hardware core
@@ -41,10 +38,10 @@ struct CompareOptions {
 /// The runs of one suite scenario, in the suite's controller order.
 struct TableResult {
   const SuiteScenario* scenario{nullptr};
-  std::vector<RunRecord> runs;
+  std::vector<LabelledRun> runs;
   std::vector<Log> logs;  // parallel to runs; empty logs unless CompareOptions::log_every > 0
   /// The run of a suite label, or nullptr.
-  const RunRecord* Find(const std::string& label) const;
+  const LabelledRun* Find(const std::string& label) const;
 };
 
 struct CompareResult {
@@ -53,8 +50,11 @@ struct CompareResult {
   int jobs{1};
 };
 
+/// The suite's controllers as evaluation entries (gains loaded; throws ConfigError).
+std::vector<Entry> SuiteEntries(const Suite& suite);
+
 /// Runs the suite. Builds every controller before any simulation, so a bad gains file fails
 /// before work is done; simulations run on `jobs` threads and results are deterministic.
 CompareResult RunSuite(const Suite& suite, const CompareOptions& options);
 
-}  // namespace auv
+}  // namespace auv::eval
