@@ -7,7 +7,9 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <set>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "auv/fields.hpp"
 
@@ -70,51 +72,59 @@ void ShownInto(const json& j, std::size_t budget, int depth, std::string* out) {
   }
 }
 
-// the JSON path of the element the parser is on, duplicate keys (nlohmann keeps the last) and depth
-class ParseWatch {
+// Builds the DOM from nlohmann's SAX events, keeping the JSON path of the element the parser is on
+// (for messages), refusing duplicate keys (nlohmann keeps the last) and nesting deeper than
+// kMaxJsonDepth. Each event costs O(1) (a key O(log n) in its object). nlohmann's own DOM builder
+// with a parse callback (json_sax_dom_callback_parser, 3.11) scans the whole parent container for
+// a discarded value after every object ends, so an array of n objects took O(n^2) (100,000: 2.8 s).
+class StrictDom {
  public:
-  explicit ParseWatch(std::string file) : file_(std::move(file)) {}
-  bool operator()(int, json::parse_event_t event, json& parsed) {
-    using E = json::parse_event_t;
-    switch (event) {
-      case E::object_start:
-      case E::array_start:
-        Element();
-        if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
-          throw ConfigError(file_,
-                            Path(),
-                            "",
-                            "nesting deeper than " + std::to_string(kMaxJsonDepth) +
-                                " levels of objects and arrays (the limit of auvtune's reader)");
-        }
-        frames_.push_back(Frame{event == E::object_start, {}, "", -1});
-        break;
-      case E::object_end:
-      case E::array_end:
-        frames_.pop_back();
-        break;
-      case E::key: {
-        Frame& f = frames_.back();
-        f.key = parsed.get<std::string>();
-        if (!f.keys.insert(f.key).second) {
-          throw ConfigError(file_, Path(), DumpText(json(f.key.substr(0, 60)), -1), "duplicate key");
-        }
-        break;
-      }
-      case E::value:
-        Element();
-        break;
-    }
+  StrictDom(json* root, const std::string& file) : root_(root), file_(file) {}
+
+  bool null() { return Put(nullptr); }
+  bool boolean(bool b) { return Put(b); }
+  bool number_integer(json::number_integer_t x) { return Put(x); }
+  bool number_unsigned(json::number_unsigned_t x) { return Put(x); }
+  bool number_float(json::number_float_t x, const json::string_t&) { return Put(x); }
+  bool string(json::string_t& s) { return Put(s); }
+  bool binary(json::binary_t& b) { return Put(json::binary(b)); }
+
+  bool start_object(std::size_t) { return Open(json::value_t::object); }
+  bool start_array(std::size_t) { return Open(json::value_t::array); }
+  bool end_object() { return Close(); }
+  bool end_array() { return Close(); }
+
+  bool key(json::string_t& k) {
+    Frame& f = frames_.back();
+    f.key = k;
+    auto& members = f.node->get_ref<json::object_t&>();
+    const auto [it, inserted] = members.emplace(k, nullptr);
+    if (!inserted) throw ConfigError(file_, Path(), DumpText(json(f.key.substr(0, 60)), -1), "duplicate key");
+    f.member = &it->second;
     return true;
+  }
+
+  // a syntax error, or a number literal beyond the range of a double (1e999), located here
+  template <class Exception>
+  bool parse_error(std::size_t, const std::string& token, const Exception& e) {
+    if constexpr (std::is_same_v<Exception, json::out_of_range>) {
+      if (e.id == 406) {
+        Element();  // the number is the element the parser is on
+        throw ConfigError(file_, Path(), token.substr(0, 60), "must be finite (the number overflows a double)");
+      }
+    }
+    throw e;
   }
 
  private:
   struct Frame {
+    json* node;
     bool object;
-    std::set<std::string> keys;
-    std::string key;
-    long index;
+    std::string key;        // object: the key of the member being read
+    long index;             // array: the index of the element being read
+    json* member{nullptr};  // object: where the value of `key` goes
   };
+
   void Element() {
     if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
   }
@@ -123,32 +133,51 @@ class ParseWatch {
     for (const Frame& f : frames_) p += "/" + (f.object ? f.key : std::to_string(f.index));
     return p;
   }
-  std::string file_;
+  // stores a new value: as the root, as the member of the key just read, or as a new array element
+  template <class V>
+  json* Place(V&& v) {
+    if (frames_.empty()) {
+      *root_ = json(std::forward<V>(v));
+      return root_;
+    }
+    Frame& f = frames_.back();
+    if (f.object) {
+      *f.member = json(std::forward<V>(v));
+      return f.member;
+    }
+    auto& elements = f.node->get_ref<json::array_t&>();
+    elements.emplace_back(std::forward<V>(v));
+    return &elements.back();
+  }
+  template <class V>
+  bool Put(V&& v) {
+    Element();
+    Place(std::forward<V>(v));
+    return true;
+  }
+  bool Open(json::value_t type) {
+    Element();
+    if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
+      throw ConfigError(file_,
+                        Path(),
+                        "",
+                        "nesting deeper than " + std::to_string(kMaxJsonDepth) +
+                            " levels of objects and arrays (the limit of auvtune's reader)");
+    }
+    // the pointer into the parent stays valid: nothing is added to the parent while this one is open
+    json* node = Place(type);
+    frames_.push_back(Frame{node, type == json::value_t::object, "", -1});
+    return true;
+  }
+  bool Close() {
+    frames_.pop_back();
+    return true;
+  }
+
+  json* root_;
+  const std::string& file_;
   std::vector<Frame> frames_;
 };
-
-// JSON path of the first string equal to `needle` in j
-bool FindString(const json& j, const std::string& needle, std::string* path) {
-  if (j.is_string()) return j.get_ref<const std::string&>() == needle;
-  if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      std::string sub;
-      if (FindString(it.value(), needle, &sub)) {
-        *path = "/" + it.key() + sub;
-        return true;
-      }
-    }
-  } else if (j.is_array()) {
-    for (std::size_t i = 0; i < j.size(); ++i) {
-      std::string sub;
-      if (FindString(j[i], needle, &sub)) {
-        *path = "/" + std::to_string(i) + sub;
-        return true;
-      }
-    }
-  }
-  return false;
-}
 
 // a parser message cut to one readable line (it quotes the token it stopped on, which can be long)
 std::string Clipped(std::string s) {
@@ -304,30 +333,9 @@ Json::~Json() = default;
 Json ParseJson(std::string_view text, const std::string& display_name) {
   Json out;
   try {
-    M(out.node()) = json::parse(text.begin(), text.end(), ParseWatch(display_name));
+    StrictDom dom(&M(out.node()), display_name);
+    json::sax_parse(text.begin(), text.end(), &dom);
     return out;
-  } catch (const json::out_of_range& e) {
-    // a number literal beyond the range of a double (e.g. 1e999): locate it by re-parsing with a marker
-    const std::string what = e.what();
-    const auto a = what.find('\''), b = what.rfind('\'');
-    if (e.id == 406 && a != std::string::npos && b > a) {
-      const std::string literal = what.substr(a + 1, b - a - 1);
-      const auto at = text.find(literal);
-      if (at != std::string_view::npos) {
-        std::string marked(text);
-        marked.replace(at, literal.size(), "\"__auv_nonfinite_marker__\"");
-        std::string path;
-        bool found = false;
-        try {
-          found = FindString(json::parse(marked, ParseWatch(display_name)), "__auv_nonfinite_marker__", &path);
-        } catch (const json::exception&) {
-        }
-        if (found)
-          throw ConfigError(
-              display_name, path, literal.substr(0, 60), "must be finite (the number overflows a double)");
-      }
-    }
-    throw ConfigError(display_name, "", "", "malformed JSON: " + Clipped(what));
   } catch (const json::parse_error& e) {
     const std::string what = e.what();
     const auto pos = what.find("parse error");

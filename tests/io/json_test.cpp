@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "auv/fields.hpp"
 
@@ -38,6 +41,52 @@ TEST(JsonTest, ANumberBeyondADoubleIsLocated) {
   const ConfigError e = ErrorOf(R"({"x": [1, {"y": 1e999}]})");
   EXPECT_EQ(e.path(), "/x/1/y");
   EXPECT_NE(e.rule().find("overflows a double"), std::string::npos);
+}
+
+TEST(JsonTest, ANumberBeyondADoubleIsLocatedEvenWhenItsTextAppearsEarlier) {
+  // the same characters in a string and in a key before the number: the number itself is located
+  // (the reader used to re-parse with the first occurrence of the text replaced, and then gave up
+  // with nlohmann's raw "[json.exception.out_of_range.406] ..." message)
+  for (const auto& [text, path] :
+       std::vector<std::pair<std::string, std::string>>{{R"({"note": "1e999", "x": [2, 1e999]})", "/x/1"},
+                                                        {R"({"1e999": 1e999})", "/1e999"},
+                                                        {R"([[1], {"a": "-1e999"}, -1e999])", "/2"},
+                                                        {"1e999", ""}}) {
+    const ConfigError e = ErrorOf(text);
+    EXPECT_EQ(e.path(), path) << text;
+    EXPECT_EQ(e.rule(), "must be finite (the number overflows a double)") << text;
+    EXPECT_EQ(std::string(e.what()).find("json.exception"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ErrorOf(R"({"a": "-1e999", "b": -1e999})").value(), "-1e999");
+}
+
+TEST(JsonTest, ErrorsInLongArraysOfObjectsNameTheElement) {
+  // 100,000 objects (a list of waypoints, say): the paths of a duplicate key and of too deep a
+  // nesting name the element, counted as the reader goes
+  std::string list = "[";
+  for (int i = 0; i < 100000; ++i) list += std::string(i ? "," : "") + R"({"at": [1, 2, 3], "leg": "a"})";
+  const ConfigError dup = ErrorOf(R"({"waypoints": )" + list + R"(, {"at": 1, "at": 2}]})");
+  EXPECT_EQ(dup.path(), "/waypoints/100000/at");
+  EXPECT_EQ(dup.value(), "\"at\"");
+  EXPECT_EQ(dup.rule(), "duplicate key");
+  const ConfigError deep = ErrorOf(list + "," + std::string(300, '[') + std::string(300, ']') + "]");
+  EXPECT_EQ(deep.path().substr(0, 10), "/100000/0/");
+  EXPECT_EQ(deep.path().size(), std::string("/100000").size() + 2 * 255);
+  EXPECT_NE(deep.rule().find("nesting deeper than 256"), std::string::npos);
+}
+
+TEST(JsonTest, TheStrictReaderBuildsWhatAnIndependentParserBuilds) {
+  std::string text = R"({"i": -7, "u": 18446744073709551615, "f": 0.30000000000000004, "e": 1e-320,
+      "s": "a\u00e9\ud83d\ude00\n", "t": true, "n": null, "o": {}, "a": [], "deep": [[{"x": [1, {"y": 2}]}]],
+      "list": [)";
+  for (int i = 0; i < 1000; ++i) text += std::string(i ? "," : "") + "{\"k\": " + std::to_string(i) + ", \"v\": [0.5]}";
+  text += "]}";
+  const Json mine = ParseJson(text, "t.json");
+  const nlohmann::json theirs = nlohmann::json::parse(text);
+  EXPECT_EQ(mine.Dump(), theirs.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  EXPECT_TRUE(mine.member("u").is_integer());
+  EXPECT_EQ(mine.member("list").size(), 1000u);
+  EXPECT_EQ(mine.member("list")[999].member("k").integer(), 999);
 }
 
 TEST(JsonTest, NestingBeyondTheLimitIsAnErrorNotACrash) {
