@@ -4,8 +4,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
@@ -72,15 +74,45 @@ void RemoveTemporariesOnSignal() {
 
 // ---------------------------------------------------------------- reading
 
-std::string ReadTextFile(const std::string& path, const std::string& what) {
+namespace {
+
+// "1 GiB", "64 MiB", "1000 bytes"
+std::string SizeText(std::size_t bytes) {
+  constexpr std::size_t kMiB = std::size_t{1} << 20;
+  if (bytes >= (std::size_t{1} << 30) && bytes % (std::size_t{1} << 30) == 0) {
+    return std::to_string(bytes >> 30) + " GiB";
+  }
+  if (bytes >= kMiB && bytes % kMiB == 0) return std::to_string(bytes / kMiB) + " MiB";
+  return std::to_string(bytes) + " bytes";
+}
+
+}  // namespace
+
+std::string ReadTextFile(const std::string& path, const std::string& what, std::size_t max_bytes) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw ConfigError(path, "", "", "is a folder, not " + what);
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw ConfigError(path, "", "", "cannot open " + what + " (" + std::strerror(errno) + ")");
+  auto too_large = [&] {
+    std::fclose(f);
+    return ConfigError(path, "", "", "is larger than " + SizeText(max_bytes) + ", the most auvtune reads of " + what);
+  };
   std::string out;
+  struct stat st {};
+  if (::fstat(::fileno(f), &st) == 0 && S_ISREG(st.st_mode)) {
+    if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) throw too_large();
+    out.reserve(static_cast<std::size_t>(st.st_size));
+  } else {
+    max_bytes = std::min(max_bytes, kMaxStreamBytes);  // a device or a FIFO: its size is unknown
+  }
+  // at most max_bytes + 1 bytes are read (a file may grow): one more than the limit tells it is larger
   char buf[1 << 16];
   std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof(buf), f)) > 0) out.append(buf, n);
+  while (out.size() <= max_bytes &&
+         (n = std::fread(buf, 1, std::min(sizeof(buf), max_bytes + 1 - out.size()), f)) > 0) {
+    out.append(buf, n);
+  }
+  if (out.size() > max_bytes) throw too_large();
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);
   if (failed) throw ConfigError(path, "", "", "cannot read " + what);

@@ -102,6 +102,45 @@ TEST(FilesTest, OneFileForTwoOutputsOrAnOutputOverAnInputIsRefused) {
   EXPECT_NO_THROW(auv::io::CheckDistinctPaths({{"--log", "/dev/null"}, {"--report", "/dev/null"}}, {}));
 }
 
+// the ConfigError ReadTextFile throws on `path` (with at most `max_bytes` read)
+auv::ConfigError ReadErrorOf(const std::string& path, std::size_t max_bytes) {
+  try {
+    auv::io::ReadTextFile(path, "the scenario", max_bytes);
+  } catch (const auv::ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for " << path;
+  return auv::ConfigError("", "", "", "");
+}
+
+TEST(FilesTest, AnInputLargerThanTheLimitIsRefusedNamingTheFileAndTheLimit) {
+  constexpr std::size_t kMiB = std::size_t{1} << 20;
+  const std::string p = TestPath("big.json");
+  std::ofstream(p, std::ios::binary) << std::string(kMiB, ' ');
+  EXPECT_EQ(auv::io::ReadTextFile(p, "the scenario", kMiB).size(), kMiB);  // the limit itself is fine
+  std::ofstream(p, std::ios::app | std::ios::binary) << ' ';
+  const auv::ConfigError e = ReadErrorOf(p, kMiB);
+  EXPECT_EQ(e.file(), p);
+  EXPECT_EQ(e.rule(), "is larger than 1 MiB, the most auvtune reads of the scenario");
+  EXPECT_NE(ReadErrorOf(p, 1000).rule().find("larger than 1000 bytes"), std::string::npos);
+  // the default limit: a sparse file one byte beyond it is refused by its size, not read
+  fs::resize_file(p, auv::io::kMaxInputBytes + 1);
+  try {
+    auv::io::ReadTextFile(p);
+    ADD_FAILURE() << "a file beyond kMaxInputBytes was read";
+  } catch (const auv::ConfigError& err) {
+    EXPECT_EQ(err.rule(), "is larger than 1 GiB, the most auvtune reads of file");
+  }
+}
+
+TEST(FilesTest, AnEndlessStreamIsRefusedAtTheLimitNotReadToItsEnd) {
+  // /dev/zero never ends: it is read up to one byte beyond the limit for streams, then refused
+  const auv::ConfigError e = ReadErrorOf("/dev/zero", auv::io::kMaxInputBytes);
+  EXPECT_EQ(e.file(), "/dev/zero");
+  EXPECT_EQ(e.rule(), "is larger than 64 MiB, the most auvtune reads of the scenario");
+  EXPECT_NE(ReadErrorOf("/dev/zero", 65536).rule().find("larger than 65536 bytes"), std::string::npos);
+}
+
 TEST(FilesTest, ReadingAFolderOrAMissingFileIsBadInput) {
   EXPECT_THROW(auv::io::ReadTextFile(auv::test::TestDir()), auv::ConfigError);
   EXPECT_THROW(auv::io::ReadTextFile(TestPath("missing.json")), auv::ConfigError);

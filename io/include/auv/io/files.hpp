@@ -12,15 +12,29 @@
 ///    replaced by a regular file;
 ///  - a folder, or a path in a folder that does not exist, is bad input (ConfigError).
 
+#include <cstddef>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 namespace auv::io {
 
-/// The whole content of a file. Throws ConfigError(path, "", "", rule) when it is a folder or
-/// cannot be opened; `what` names the file in the message ("the tuning job", "the checkpoint").
-std::string ReadTextFile(const std::string& path, const std::string& what = "file");
+/// The largest regular file ReadTextFile reads, 1 GiB (its size is checked before reading it).
+/// Every input of auvtune (configuration files, logs, reports) is read whole into memory. Not
+/// smaller: a CSV log of the paper's run at every control step (220,001 rows, 49 columns) is 184 MiB.
+constexpr std::size_t kMaxInputBytes = std::size_t{1} << 30;
+/// The most ReadTextFile reads of an input of unknown size (a device, a FIFO, standard input),
+/// 64 MiB: an endless stream such as /dev/zero is refused once this much is read, never read to its
+/// end (reading 1 GiB of it would hold 2 GiB of memory for a while).
+constexpr std::size_t kMaxStreamBytes = std::size_t{64} << 20;
+
+/// The whole content of a file. Throws ConfigError(path, "", "", rule) when it is a folder, cannot
+/// be opened or read, or is larger than `max_bytes` (a regular file) or min(max_bytes,
+/// kMaxStreamBytes) (any other input, checked as it is read); `what` names the file in the message
+/// ("the tuning job", "the checkpoint").
+std::string ReadTextFile(const std::string& path,
+                         const std::string& what = "file",
+                         std::size_t max_bytes = kMaxInputBytes);
 
 /// Checks, before any work is done, that `path` can be an output (see the file comment): throws
 /// ConfigError naming `option` (e.g. "--report") otherwise.
