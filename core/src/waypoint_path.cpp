@@ -92,7 +92,11 @@ WaypointPath::WaypointPath(const std::vector<Waypoint>& wps,
   if (n < 2) {
     throw fail(where, std::to_string(n) + " waypoint" + (n == 1 ? "" : "s"), "a mission needs at least two waypoints");
   }
-  if (n > 10000) throw fail(where, std::to_string(n) + " waypoints", "a mission has at most 10000 waypoints");
+  if (n > kMaxMissionWaypoints) {
+    throw fail(where,
+               std::to_string(n) + " waypoints",
+               "a mission has at most " + std::to_string(kMaxMissionWaypoints) + " waypoints");
+  }
   if (o.end == MissionEnd::kContinue) {
     throw fail("/end", "\"continue\"", "a waypoint mission must say how it ends: hold | loiter | stop");
   }

@@ -193,6 +193,9 @@ void ObjectReader::List(const FieldInfo& f, const char* title, const ListAccess&
                 v.Shown(),
                 std::string("must be an array of ") + title + " objects" + (list.single_allowed ? " (or one)" : ""));
   }
+  if (list.max_size > 0 && v.size() > list.max_size) {
+    throw Error(f.name, std::to_string(v.size()) + " elements", ListSizeRule(title, list.max_size));
+  }
   list.resize(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
     ObjectReader inner(v[i], where_.At(f.name).At(i));

@@ -42,6 +42,10 @@ std::string Rule::Describe() const {
   return s;
 }
 
+std::string ListSizeRule(const char* title, std::size_t max_size) {
+  return "must be an array of at most " + std::to_string(max_size) + " " + title + " objects";
+}
+
 namespace {
 
 std::string Compose(const std::string& file,
@@ -81,7 +85,14 @@ class RuleChecker final : public FieldVisitor {
     RuleChecker inner(owner_, prefix_ + "/" + f.name);
     visit(inner);
   }
-  void List(const FieldInfo& f, const char*, const ListAccess& list) override {
+  void List(const FieldInfo& f, const char* title, const ListAccess& list) override {
+    if (list.max_size > 0 && list.size() > list.max_size) {
+      throw ConfigError("",
+                        prefix_ + "/" + f.name,
+                        std::to_string(list.size()) + " elements",
+                        ListSizeRule(title, list.max_size),
+                        owner_);
+    }
     for (std::size_t i = 0; i < list.size(); ++i) {
       RuleChecker inner(owner_, prefix_ + "/" + f.name + "/" + std::to_string(i));
       list.visit(i, inner);

@@ -115,6 +115,30 @@ TEST(ConfigIoTest, BadInputNamesFilePathValueAndRule) {
   }
 }
 
+TEST(ConfigIoTest, TrajectoryListsBeyondTheirLimitsAreRefusedBeforeTheyAreRead) {
+  auto scenario = [](const std::string& list, int n, const std::string& element) {
+    std::string t = R"({"name": "x", "sim": {"duration": 3000}, "trajectory": {)";
+    t += (list == "waypoints" ? R"("end": "stop", ")" : "\"") + list + "\": [";
+    for (int i = 0; i < n; ++i) t += (i ? "," : "") + element;
+    return t + "]}}";
+  };
+  const std::string segment = R"({"type": "straight", "duration": 1})";
+  const ConfigError segments = ParseError(scenario("segments", 10001, segment));
+  EXPECT_EQ(segments.path(), "/trajectory/segments");
+  EXPECT_EQ(segments.value(), "10001 elements");
+  EXPECT_EQ(segments.rule(), "must be an array of at most 10000 Trajectory segment (`trajectory/segments/N`) objects");
+  EXPECT_EQ(ParseScenario(scenario("segments", 10000, segment), "ok.json", ".").trajectory.segments.size(), 10000u);
+  // 200,000 waypoints: refused by the length of the list, not after converting every waypoint
+  const ConfigError waypoints = ParseError(scenario("waypoints", 200000, R"({"at": [0, 0, 5]})"));
+  EXPECT_EQ(waypoints.path(), "/trajectory/waypoints");
+  EXPECT_EQ(waypoints.value(), "200000 elements");
+  EXPECT_NE(waypoints.rule().find("at most 10000 Waypoint"), std::string::npos) << waypoints.what();
+  // a trajectory built in code is held to the same limit by Validate()
+  auv::TrajectoryParams p = auv::TrajectoryParams::Paper();
+  p.segments.resize(auv::TrajectoryParams::kMaxSegments + 1, p.segments.front());
+  EXPECT_THROW(p.Validate(), ConfigError);
+}
+
 TEST(ConfigIoTest, MalformedJsonIsReportedWithPosition) {
   const ConfigError e = ParseError("{\"name\": \"x\",, }");
   EXPECT_NE(std::string(e.what()).find("malformed JSON"), std::string::npos);

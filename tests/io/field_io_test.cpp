@@ -127,6 +127,57 @@ TEST(FieldIoTest, EveryErrorNamesTheFileThePathTheValueAndTheRule) {
   }
 }
 
+// a list of at most 3 elements, and one without a limit; Counted counts the visits of its fields
+struct Counted {
+  static inline int visits = 0;
+  double gain{1.0};
+  void VisitFields(FieldVisitor& v) {
+    ++visits;
+    v.Field("gain", &gain, auv::Positive(), "-", "a gain");
+  }
+};
+struct Capped {
+  std::vector<Counted> few;
+  std::vector<Counted> many;
+  void VisitFields(FieldVisitor& f) {
+    f.Objects("few", &few, "Counted", "at most 3", Presence::kOptional, false, 3);
+    f.Objects("many", &many, "Counted", "no limit");
+  }
+};
+
+TEST(FieldIoTest, AListBeyondItsLimitIsRefusedBeforeAnyElementIsRead) {
+  auto list = [](int n) {
+    std::string t = "[";
+    for (int i = 0; i < n; ++i) t += std::string(i ? "," : "") + R"({"gain": 2})";
+    return t + "]";
+  };
+  auto read = [](const std::string& text) {
+    Capped c;
+    auv::io::ReadStruct(ParseJson(text, "c.json"), {"c.json", ""}, &c);
+    return c;
+  };
+  EXPECT_EQ(read(R"({"few": )" + list(3) + "}").few.size(), 3u);
+  EXPECT_EQ(read(R"({"many": )" + list(1000) + "}").many.size(), 1000u);  // no limit by default
+  Counted::visits = 0;
+  try {
+    read(R"({"few": )" + list(1000) + "}");
+    ADD_FAILURE() << "a list of 1000 was read";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "c.json: /few: must be an array of at most 3 Counted objects (got 1000 elements)");
+  }
+  EXPECT_EQ(Counted::visits, 0);  // refused by its size: no element was converted
+  // the rule checker of Validate() knows the limit too
+  Capped code;
+  code.few.resize(4);
+  try {
+    auv::CheckFieldRules(code, "capped");
+    ADD_FAILURE() << "a list of 4 passed the rules";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "/few");
+    EXPECT_EQ(e.rule(), "must be an array of at most 3 Counted objects");
+  }
+}
+
 TEST(FieldIoTest, WrittenFieldsReadBackToTheSameValues) {
   Sample s;
   s.x = 0.1 + 0.2;

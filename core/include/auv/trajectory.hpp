@@ -63,6 +63,9 @@ struct TrajectorySegment {
 /// Either segments (time-based, from `start` along `heading_deg`) or a waypoint mission: `waypoints`,
 /// then the `survey`'s, with the mission fields of WaypointOptions.
 struct TrajectoryParams {
+  /// The most segments a trajectory has: the reader refuses a longer list before converting it.
+  static constexpr std::size_t kMaxSegments = 10000;
+
   double speed{1.5};                     // m/s, total path speed U = |eta_1d_dot|
   Eigen::Vector3d start{0.0, 0.0, 5.0};  // m, eta_1d(0) (segments)
   double heading_deg{0.0};               // deg, initial path heading (segments)
@@ -89,11 +92,17 @@ struct TrajectoryParams {
     v.Objects("segments",
               &segments,
               "Trajectory segment (`trajectory/segments/N`)",
-              "the segments in order (replaces the paper's list when given)");
+              "the segments in order, at most 10000 (replaces the paper's list when given)",
+              Presence::kOptional,
+              false,
+              kMaxSegments);
     v.Objects("waypoints",
               &waypoints,
               "Waypoint (`trajectory/waypoints/N`)",
-              "a waypoint mission: the waypoints in order (instead of segments)");
+              "a waypoint mission: the waypoints in order, at most 10000 with the survey's (instead of segments)",
+              Presence::kOptional,
+              false,
+              kMaxMissionWaypoints);  // with the survey's: WaypointPath checks the sum
     v.Object("survey",
              &survey,
              "Survey (`trajectory/survey`)",

@@ -36,6 +36,9 @@ namespace auv {
 
 struct Reference;
 
+/// The most waypoints a mission has (its listed waypoints and its survey's together).
+inline constexpr std::size_t kMaxMissionWaypoints = 10000;
+
 /// One waypoint. `speed` and `leg` belong to the leg that ends here (not given on the first).
 struct Waypoint {
   Eigen::Vector3d at{Eigen::Vector3d::Zero()};              // m, NED; z is the depth

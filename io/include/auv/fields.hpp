@@ -93,7 +93,11 @@ struct ListAccess {
   std::function<void(std::size_t)> resize;
   std::function<void(std::size_t, class FieldVisitor&)> visit;
   bool single_allowed{false};  ///< a file may give one object instead of a list of one
+  std::size_t max_size{0};     ///< the most elements a list may have (0: no limit), checked before reading any
 };
+
+/// The text of the rule a list longer than `max_size` breaks ("must be an array of at most ...").
+std::string ListSizeRule(const char* title, std::size_t max_size);
 
 /// Access to a map from names to structs: the keys in order, and the fields of the entry under a
 /// key (created when absent).
@@ -167,19 +171,22 @@ class FieldVisitor {
   void Object(const char* name, S* s, const char* title, const char* doc, Presence p = Presence::kOptional) {
     Nested({name, "-", doc, p}, title, [s](FieldVisitor& v) { s->VisitFields(v); });
   }
-  /// A list of nested objects.
+  /// A list of nested objects; `max_size` elements at most (0: no limit). A reader refuses a longer
+  /// list before it converts any element, so a file with a million of them is refused at once.
   template <class S>
   void Objects(const char* name,
                std::vector<S>* list,
                const char* title,
                const char* doc,
                Presence p = Presence::kOptional,
-               bool single_allowed = false) {
+               bool single_allowed = false,
+               std::size_t max_size = 0) {
     ListAccess a;
     a.size = [list] { return list->size(); };
     a.resize = [list](std::size_t n) { list->resize(n); };
     a.visit = [list](std::size_t i, FieldVisitor& v) { (*list)[i].VisitFields(v); };
     a.single_allowed = single_allowed;
+    a.max_size = max_size;
     List({name, "-", doc, p}, title, a);
   }
   /// Names mapped to nested objects.
