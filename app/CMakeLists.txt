@@ -6,6 +6,7 @@ add_executable(auvtune
     commands/check_command.cpp
     commands/command.cpp
     commands/compare_command.cpp
+    commands/evaluate_command.cpp
     commands/excite_command.cpp
     commands/fields_command.cpp
     commands/fit_command.cpp

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
       AddBenchCommand(app),
       AddRescaleCommand(app),
       AddCampaignCommand(app),
+      AddEvaluateCommand(app),
   };
 
   // an unknown subcommand says so (CLI11 would call it an unexpected argument)

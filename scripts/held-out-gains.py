@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """Score gains files on a tuning job's training and held-out validation sets, as `tune` scores its own.
 
-Each gains file is given to a one-evaluation tune of the job as a reference (`references`), so the
-report's summary scores it with the job's own normalizers, constraints and divergence penalty; the
-job's start gains are scored beside them. With --saturate, every gains file (not the start gains)
-runs with the actuator bounds on (`"saturate": true`: |tau1| <= tau1_max, |tau2,3| <= tau23_max).
+A thin wrapper of `auvtune evaluate --job JOB GAINS...` (which scores them with the job's own
+normalizers, constraints and divergence penalty, the job's start gains beside them) that adds two
+things the command does not do: gains read from git, and the actuator bounds switched on. With
+--saturate, every gains file (not the start gains) runs with `"saturate": true` (|tau1| <= tau1_max,
+|tau2,3| <= tau23_max).
 
     scripts/held-out-gains.py configs/tune/gappc.nominal.json results/tuned/gappc_nominal.gains.json
     scripts/held-out-gains.py configs/tune/gappc.nominal.json results/tuned/gappc_nominal.gains.json \\
@@ -12,8 +13,7 @@ runs with the actuator bounds on (`"saturate": true`: |tau1| <= tau1_max, |tau2,
 
 A gains argument REV:PATH that is not a file is read from git (`git show REV:PATH`). Prints a
 Markdown table (and writes it to --out, through a temporary file): per gains file, the training and
-held-out objectives and constraints and the held-out scenarios on which it diverged. For the run,
-the job is rewritten beside itself (a hidden file, so that its relative paths hold; removed after).
+held-out objectives and constraints and the held-out scenarios on which it diverged.
 `score_gains` is also what scripts/tuner-efficiency.py scores TPE's best point with.
 """
 
@@ -29,33 +29,23 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def score_gains(auvtune, job_path, gains_list, threads=0):
-    """The report of a one-evaluation tune of the job (a JSON file) with each gains object of
-    `gains_list` as a reference labelled g0, g1, ...: its summary scores them as `tune` scores its
-    tuned gains, on the training and the held-out sets."""
-    with open(job_path) as f:
-        job = json.load(f)
+    """The `auvtune evaluate` report (a JSON object) of each gains object of `gains_list` on the job:
+    report["gains"][0] is the job's start gains, report["gains"][1 + i] gains_list[i], each with its
+    "training" and "validation" objective, constraints and diverged scenarios."""
     tmp = tempfile.mkdtemp(prefix="auvtune-held-out-")
     try:
-        refs = []
+        paths = []
         for i, gains in enumerate(gains_list):
-            path = os.path.join(tmp, f"gains{i}.json")
-            with open(path, "w") as f:
+            paths.append(os.path.join(tmp, f"gains{i}.json"))
+            with open(paths[-1], "w") as f:
                 json.dump(gains, f, indent=1)
-            refs.append({"label": f"g{i}", "gains": path})
-        job["name"] = "held_out_gains"
-        job["references"] = refs
-        job["search"] = {"global": "", "local": "LN_COBYLA", "starts": 1, "screen": 0, "max_evaluations": 1,
-                         "seed": 1, "max_wall_time_s": 1e6}
-        # the job is rewritten beside itself so that its relative paths still hold
-        fd, variant = tempfile.mkstemp(prefix=".held-out-gains-", suffix=".json", dir=os.path.dirname(job_path))
-        try:
-            with os.fdopen(fd, "w") as f:
-                json.dump(job, f, indent=1)
-            subprocess.run([auvtune, "tune", variant, "-q", "--jobs", str(threads), "--out",
-                            os.path.join(tmp, "out")], check=True, stdout=subprocess.DEVNULL)
-        finally:
-            os.remove(variant)
-        with open(os.path.join(tmp, "out", "held_out_gains.report.json")) as f:
+        report = os.path.join(tmp, "report.json")
+        # exit 3: some gains diverged somewhere, which is a result here, not a failure
+        r = subprocess.run([auvtune, "evaluate", "--job", job_path, *paths, "--report", report, "-q",
+                            "--jobs", str(threads)], stdout=subprocess.DEVNULL)
+        if r.returncode not in (0, 3):
+            raise RuntimeError(f"auvtune evaluate exited {r.returncode}")
+        with open(report) as f:
             return json.load(f)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -93,12 +83,12 @@ def main():
              else ""), "",
           "| gains | training | constraint | held out | constraint | diverged (held out) |",
           "|---|---:|---:|---:|---:|---|"]
-    labels = [f"g{i}" for i in range(len(a.gains))]
-    for label, name in [("start", "start (the job's gains)")] + list(zip(labels, a.gains)):
-        s = rep["summary"][label]
-        div = [v["scenario"] for v in rep["validation"] if v[label]["diverged"]]
-        md.append(f"| {name} | {s['training']['objective']:.4g} | {max(s['training']['constraints'], default=0):.3g} | "
-                  f"{s['validation']['objective']:.4g} | {max(s['validation']['constraints'], default=0):.3g} | "
+    names = ["start (the job's gains)"] + a.gains
+    for name, g in zip(names, rep["gains"]):
+        t, v = g["training"], g["validation"]
+        div = v["diverged"]
+        md.append(f"| {name} | {t['objective']:.4g} | {max(t['constraints'], default=0):.3g} | "
+                  f"{v['objective']:.4g} | {max(v['constraints'], default=0):.3g} | "
                   f"{', '.join(div) if div else 'none'} of {len(rep['validation'])} |")
     text = "\n".join(md) + "\n"
     print(text, end="")

@@ -37,7 +37,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-# scores gains files as references of a one-evaluation tune (TPE's best point on the held-out set)
+# scores gains files with `auvtune evaluate --job` (TPE's best point on the held-out set)
 _spec = importlib.util.spec_from_file_location("held_out_gains", os.path.join(ROOT, "scripts", "held-out-gains.py"))
 _HELD_OUT_GAINS = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(_HELD_OUT_GAINS)
@@ -290,8 +290,8 @@ def run_tpe(auvtune, ws, job_rel, seed, threads):
 
 def tpe_held_out(auvtune, path, job, values, best, threads):
     """TPE's best feasible point on the job's held-out validation set, scored as the tuner scores its
-    own tuned gains: the point is written into the job's start gains and scored as a reference of a
-    one-evaluation tune of the job (scripts/held-out-gains.py), with the job's own normalizers.
+    own tuned gains: the point is written into the job's start gains and scored by `auvtune evaluate
+    --job` (scripts/held-out-gains.py), with the job's own normalizers.
     Its training objective there must be the one TPE was given, or the point was not carried over."""
     with open(os.path.join(os.path.dirname(path), job["gains"])) as f:
         gains = json.load(f)
@@ -302,13 +302,13 @@ def tpe_held_out(auvtune, path, job, values, best, threads):
         else:
             gains[field] = v
     rep = _HELD_OUT_GAINS.score_gains(auvtune, path, [gains], threads)
-    summary = rep["summary"]["g0"]
+    summary = rep["gains"][1]
     if summary["training"]["objective"] != best:  # the same point, normalizers and scoring: the same bits
         raise RuntimeError(f"{job['name']}: TPE's best point scores {summary['training']['objective']} on the "
                            f"training set, TPE was given {best}")
     return {
         "held_out": summary["validation"]["objective"],
-        "held_out_diverged": sum(1 for v in rep["validation"] if v["g0"]["diverged"]),
+        "held_out_diverged": len(summary["validation"]["diverged"]),
         "held_out_scenarios": len(rep["validation"]),
     }
 

@@ -86,7 +86,8 @@ if(AUVTUNE_BUILD_APP)
       app/cli_test.cpp
       app/fit_cli_test.cpp
       app/tune_cli_test.cpp
-      app/campaign_cli_test.cpp)
+      app/campaign_cli_test.cpp
+      app/evaluate_cli_test.cpp)
   target_link_libraries(app_tests PRIVATE auvtune::report)
   target_compile_definitions(app_tests PRIVATE AUVTUNE_EXE="$<TARGET_FILE:auvtune>")
   if(AUVTUNE_WITH_MPI AND MPI_CXX_FOUND)

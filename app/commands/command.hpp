@@ -83,5 +83,6 @@ Command AddRescaleCommand(CLI::App& app);
 Command AddFitCommand(CLI::App& app);
 Command AddCheckCommand(CLI::App& app);
 Command AddBenchCommand(CLI::App& app);
+Command AddEvaluateCommand(CLI::App& app);
 
 }  // namespace auv::app

@@ -76,6 +76,25 @@ Quantities Extract(JsonView j, const std::string& file) {
                    &q);
       }
     }
+  } else if (kind == "evaluate") {
+    // per gain set: its objective on each set, then every run of it
+    const JsonView gains = j.member("gains");
+    for (std::size_t g = 0; g < gains.size(); ++g) {
+      const std::string label = gains[g].member("label").string();
+      for (const char* section : {"training", "validation"}) {
+        if (gains[g].member(section).exists()) {
+          q.emplace_back(label + "/" + section + "/objective", gains[g].member(section).member("objective"));
+        }
+        const JsonView set = j.member(section);
+        for (std::size_t i = 0; i < set.size(); ++i) {
+          AddMetrics(file,
+                     "/" + std::string(section) + "/" + std::to_string(i) + "/" + label,
+                     label + "/" + section + "/" + set[i].member("scenario").string(),
+                     set[i].member(label),
+                     &q);
+        }
+      }
+    }
   } else if (kind == "fit") {
     for (const auto& [ch, v] : j.member("residual_rms").members()) {
       CheckMagnitude(file, "/residual_rms/" + ch, v);
@@ -103,7 +122,7 @@ Quantities Extract(JsonView j, const std::string& file) {
     throw ConfigError(file,
                       "/report",
                       "\"" + kind + "\"",
-                      "check compares run, compare, tune, fit and campaign reports; bench timings depend on the "
+                      "check compares run, compare, tune, evaluate, fit and campaign reports; bench timings depend on the "
                       "machine");
   }
   return q;
@@ -116,7 +135,7 @@ std::string Subject(JsonView j, std::string* path) {
     *path = "/table";
     return j.member("table").string();
   }
-  if (kind == "tune") {
+  if (kind == "tune" || kind == "evaluate") {
     *path = "/job/name";
     return j.member("job").member("name").string();
   }

@@ -1,5 +1,6 @@
 #include "auv/report/tune_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -246,6 +247,114 @@ std::string TuneSummaryMarkdown(const TuneJob& job, const TuneResult& r) {
   if (!job.validation.empty()) {
     md << "\nValidation scenarios:\n\n";
     for (const eval::SetScenario& s : job.validation) md << "- `" << s.scenario.name << "`: " << s.origin << "\n";
+  }
+  return md.str();
+}
+
+namespace {
+
+// the value of one gain set on one set: objective, constraints, feasibility and the diverged runs
+Json ScoredJson(const TuneJob& job, const tuner::PointValue& v, const std::vector<ScenarioRun>& runs) {
+  Json j = ValueJson(v);
+  j["feasible"] = Json(v.Violation() <= job.search.constraint_tolerance);
+  Json diverged = Json::Array();
+  for (const ScenarioRun& r : runs) {
+    if (!r.completed()) diverged.Push(Json(r.scenario));
+  }
+  j["diverged"] = diverged;
+  return j;
+}
+
+Json EvaluatedSetJson(const std::vector<eval::SetScenario>& set,
+                      const std::vector<GainsEvaluation>& evaluations,
+                      bool training) {
+  Json arr = Json::Array();
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    Json row = Json::Object();
+    row["scenario"] = Json(set[i].scenario.name);
+    row["origin"] = Json(set[i].origin);
+    for (const GainsEvaluation& e : evaluations) row[e.label] = RunJson((training ? e.training : e.validation)[i]);
+    arr.Push(row);
+  }
+  return arr;
+}
+
+}  // namespace
+
+Json EvaluateReportJson(const TuneJob& job,
+                        const std::vector<double>& normalizers,
+                        const std::vector<GainsEvaluation>& evaluations,
+                        double wall_time_s) {
+  std::string resolved = job.text;
+  for (const GainsEvaluation& e : evaluations) resolved += e.label + GainsJson(*job.controller, *e.gains).Dump();
+  Json j = Json::Object();
+  StampReport("evaluate", resolved, wall_time_s, &j);
+  j["job"] = Json::Object({{"name", Json(job.name)},
+                           {"source", Json(job.source)},
+                           {"description", Json(job.description)},
+                           {"controller", Json(job.controller->name)},
+                           {"start_gains", Json(job.gains_path.empty() ? "defaults" : job.gains_path)}});
+  j["controller"] = Json(job.controller->name);
+  Json obj = Json::Object();
+  obj["aggregate"] = Json(AggregateName(job.objective.aggregate));
+  if (job.objective.aggregate == Aggregate::kCvar) obj["cvar_alpha"] = Json(job.objective.cvar_alpha);
+  obj["divergence_penalty"] = Json(job.objective.divergence_penalty);
+  obj["terms"] = Json::Array();
+  std::size_t k = 0;
+  for (const auto& [metric, weight] : job.objective.terms) {
+    obj["terms"].Push(
+        Json::Object({{"metric", Json(metric)}, {"weight", Json(weight)}, {"normalizer", Json(normalizers[k++])}}));
+  }
+  j["objective"] = obj;
+  Json cons = Json::Array();
+  for (const ConstraintSpec& c : job.constraints) {
+    cons.Push(Json::Object({{"metric", Json(c.metric)},
+                            {"max", Json(c.max)},
+                            {"over", Json(AggregateName(c.over))},
+                            {"relative_to_start", Json(c.relative)}}));
+  }
+  j["constraints"] = cons;
+  Json gains = Json::Array();
+  for (const GainsEvaluation& e : evaluations) {
+    Json g = Json::Object({{"label", Json(e.label)},
+                           {"source", Json(e.source)},
+                           {"gains", GainsJson(*job.controller, *e.gains)},
+                           {"training", ScoredJson(job, e.training_value, e.training)}});
+    if (!job.validation.empty()) g["validation"] = ScoredJson(job, e.validation_value, e.validation);
+    gains.Push(g);
+  }
+  j["gains"] = gains;
+  j["training"] = EvaluatedSetJson(job.training, evaluations, true);
+  j["validation"] = EvaluatedSetJson(job.validation, evaluations, false);
+  return j;
+}
+
+std::string EvaluateMarkdown(const TuneJob& job, const std::vector<GainsEvaluation>& evaluations) {
+  std::ostringstream md;
+  md << "# Gains on the training and held-out sets of `" << job.source << "`\n\n";
+  md << "Scored as `tune` scores its tuned gains (the job's normalizers from its start gains, its constraints and "
+        "divergence penalty); objective: lower is better; constraint: the largest of the job's, met at <= 0.\n\n";
+  md << "| gains | training | constraint | held out | constraint | diverged (held out) |\n";
+  md << "|---|---:|---:|---:|---:|---|\n";
+  const auto largest = [](const tuner::PointValue& v) {
+    double m = 0;
+    for (std::size_t i = 0; i < v.constraints.size(); ++i) m = i == 0 ? v.constraints[i] : std::max(m, v.constraints[i]);
+    return m;
+  };
+  for (const GainsEvaluation& e : evaluations) {
+    const std::string name = e.label == "start" ? "start (the job's gains)" : e.label;
+    md << "| " << name << " | " << FormatSignificant(e.training_value.objective, 4) << " | "
+       << FormatSignificant(largest(e.training_value), 3) << " | ";
+    if (job.validation.empty()) {
+      md << "- | - | - |\n";
+      continue;
+    }
+    std::string diverged;
+    for (const ScenarioRun& r : e.validation) {
+      if (!r.completed()) diverged += (diverged.empty() ? "" : ", ") + r.scenario;
+    }
+    md << FormatSignificant(e.validation_value.objective, 4) << " | " << FormatSignificant(largest(e.validation_value), 3)
+       << " | " << (diverged.empty() ? "none" : diverged) << " of " << e.validation.size() << " |\n";
   }
   return md.str();
 }

@@ -182,38 +182,34 @@ PointValue TuneObjective::AtValues(const std::vector<double>& values) const {
 
 // ---------------------------------------------------------------- the whole job
 
-namespace {
-
-// start, tuned and reference gains on both sets
-std::vector<GainsEvaluation> EvaluateResults(const TuneJob& job,
-                                             const TuneObjective& objective,
-                                             const std::vector<ScenarioRun>& start_runs,
-                                             const std::vector<double>& best_values,
-                                             int threads,
-                                             eval::Backend* backend) {
-  std::vector<std::pair<std::string, std::shared_ptr<const Gains>>> gains = {
-      {"start", job.start_gains}, {"tuned", std::shared_ptr<const Gains>(job.GainsWith(best_values))}};
-  for (const ReferenceGains& r : job.references) gains.emplace_back(r.label, r.gains);
+std::vector<GainsEvaluation> EvaluateGains(const TuneJob& job,
+                                           const TuneObjective& objective,
+                                           const std::vector<ScenarioRun>& start_runs,
+                                           const std::vector<LabelledGains>& gains,
+                                           int threads,
+                                           eval::Backend* backend) {
+  std::vector<LabelledGains> all = {{"start", job.start_gains, job.gains_path.empty() ? "defaults" : job.gains_path}};
+  all.insert(all.end(), gains.begin(), gains.end());
   std::vector<GainsEvaluation> out;
   std::vector<ScenarioRun> start_validation;  // the reference of the relative constraints on the validation set
-  for (const auto& [label, g] : gains) {
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const LabelledGains& g = all[k];
     GainsEvaluation e;
-    e.label = label;
-    e.gains = g;
-    // the start gains' training runs were simulated before the search (they fixed the normalizers)
-    e.training = label == "start" ? start_runs : RunGains(job, *g, job.training, threads, backend);
+    e.label = g.label;
+    e.gains = g.gains;
+    e.source = g.source;
+    // the start gains' training runs were simulated before (they fixed the normalizers)
+    e.training = k == 0 ? start_runs : RunGains(job, *g.gains, job.training, threads, backend);
     e.training_value = objective.Evaluate(&e.training);
     if (!job.validation.empty()) {
-      e.validation = RunGains(job, *g, job.validation, threads, backend);
-      if (label == "start") start_validation = e.validation;
+      e.validation = RunGains(job, *g.gains, job.validation, threads, backend);
+      if (k == 0) start_validation = e.validation;
       e.validation_value = objective.Evaluate(&e.validation, &start_validation);
     }
     out.push_back(std::move(e));
   }
   return out;
 }
-
-}  // namespace
 
 TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -277,7 +273,9 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
                     "Best so far (interrupted after " + std::to_string(out.search.evaluations) + " evaluations).");
     return out;
   }
-  out.evaluations = EvaluateResults(job, objective, start_runs, out.best_values, out.threads, backend);
+  std::vector<LabelledGains> scored = {{"tuned", std::shared_ptr<const Gains>(job.GainsWith(out.best_values)), "tuned"}};
+  for (const ReferenceGains& r : job.references) scored.push_back({r.label, r.gains, r.path});
+  out.evaluations = EvaluateGains(job, objective, start_runs, scored, out.threads, backend);
   out.wall_time_s = options.elapsed_before_s + Elapsed(t0);
   return out;
 }

@@ -75,6 +75,7 @@ using Entry = eval::Entry;
 struct Campaign {
   CampaignFile file;
   std::string name, description, source, text;
+  std::string command;  // the command that ran it, for the summary ("": `auvtune campaign SOURCE`)
   std::vector<Entry> entries;
   std::vector<eval::SetScenario> scenarios;
   std::vector<const MetricInfo*> metrics;

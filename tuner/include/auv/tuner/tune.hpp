@@ -82,10 +82,29 @@ std::vector<double> Normalizers(const TuneJob& job, const std::vector<ScenarioRu
 struct GainsEvaluation {
   std::string label;  // "start", "tuned", or a reference's label
   std::shared_ptr<const Gains> gains;
+  std::string source;  // the gains file ("defaults": the built-in gains; "tuned": the search's result)
   std::vector<ScenarioRun> training, validation;
   PointValue training_value;    // objective and constraints on the training set
   PointValue validation_value;  // the same aggregate on the validation set (empty when no set)
 };
+
+/// Gains to score, labelled.
+struct LabelledGains {
+  std::string label;
+  std::shared_ptr<const Gains> gains;
+  std::string source;  // the gains file, or what the gains are
+};
+
+/// The job's start gains (label "start") then each of `gains`, on the job's training and
+/// validation sets, scored exactly as `tune` scores its start, tuned and reference gains: the
+/// normalizers of `objective` (from `start_runs`, the start gains' training runs), relative
+/// constraints against the start gains' run on the same scenario, the divergence penalty.
+std::vector<GainsEvaluation> EvaluateGains(const TuneJob& job,
+                                           const TuneObjective& objective,
+                                           const std::vector<ScenarioRun>& start_runs,
+                                           const std::vector<LabelledGains>& gains,
+                                           int threads,
+                                           eval::Backend* backend = nullptr);
 
 struct TuneOptions {
   int threads{0};  // 0: one per core
