@@ -213,32 +213,10 @@ void DcarcController::Compute(double, const Measurement& m, const Reference& ref
 }
 
 const std::vector<std::string>& DcarcController::signal_names() const {
-  static const std::vector<std::string> kNames{
-      "y1_1",           "y1_2",     "y1_3",        "y2_1",     "y2_2",        "q_d",      "r_d",
-      "th11_m11",       "th11_m22", "th11_m33",    "th11_Xu",  "th11_Xuu",    "th12_p12", "th12_Yv",
-      "th12_Yvv",       "th13_p13", "th13_Zw",     "th13_Zww", "th21_m33m11", "th21_Mq",  "th21_Mqq",
-      "th21_restoring", "th21_m55", "th22_m22m11", "th22_Nr",  "th22_Nrr",    "th22_m66", "dhat1_1",
-      "dhat1_2",        "dhat1_3",  "dhat2_1",     "dhat2_2",  "qd_dot",      "rd_dot"};
+  static const std::vector<std::string> kNames = SignalNamesOf(*this);
   return kNames;
 }
 
-void DcarcController::GetSignals(double* out) const {
-  auto put = [&out](const auto& v) {
-    for (int i = 0; i < v.size(); ++i) *out++ = v[i];
-  };
-  put(y1_);
-  put(y2_);
-  *out++ = q_d_;
-  *out++ = r_d_;
-  put(th_.th11);
-  put(th_.th12);
-  put(th_.th13);
-  put(th_.th21);
-  put(th_.th22);
-  put(dhat1_);
-  put(dhat2_);
-  *out++ = qd_dot_;
-  *out++ = rd_dot_;
-}
+void DcarcController::GetSignals(double* out) const { WriteSignals(*this, out); }
 
 }  // namespace auv

@@ -90,17 +90,10 @@ void LosPidController::Compute(double, const Measurement& m, const Reference& re
 }
 
 const std::vector<std::string>& LosPidController::signal_names() const {
-  static const std::vector<std::string> kNames{"s_e", "y_e", "z_e", "u_c", "psi_c", "theta_c"};
+  static const std::vector<std::string> kNames = SignalNamesOf(*this);
   return kNames;
 }
 
-void LosPidController::GetSignals(double* out) const {
-  out[0] = s_e_;
-  out[1] = y_e_;
-  out[2] = z_e_;
-  out[3] = u_c_;
-  out[4] = psi_c_;
-  out[5] = theta_c_;
-}
+void LosPidController::GetSignals(double* out) const { WriteSignals(*this, out); }
 
 }  // namespace auv

@@ -267,32 +267,10 @@ void PrescribedPerformanceController::Compute(double t, const Measurement& m, co
 }
 
 const std::vector<std::string>& PrescribedPerformanceController::signal_names() const {
-  static const std::vector<std::string> kNames{
-      "y1_1",       "y1_2",    "y1_3",    "rho1_1",  "rho1_2",   "rho1_3",   "rho1_inf_1", "rho1_inf_2",
-      "rho1_inf_3", "xi1_1",   "xi1_2",   "xi1_3",   "kappa1_1", "kappa1_2", "kappa1_3",   "trigger",
-      "y2_1",       "y2_2",    "rho2_1",  "rho2_2",  "xi2_1",    "xi2_2",    "kappa2_1",   "kappa2_2",
-      "uhat1_1",    "uhat1_2", "uhat1_3", "uhat2_1", "uhat2_2",  "q_d",      "r_d"};
+  static const std::vector<std::string> kNames = SignalNamesOf(*this);
   return kNames;
 }
 
-void PrescribedPerformanceController::GetSignals(double* out) const {
-  auto put = [&out](const auto& v) {
-    for (int i = 0; i < v.size(); ++i) *out++ = v[i];
-  };
-  put(y1_);
-  put(rho1_);
-  put(rho1_inf_);
-  put(xi1_);
-  put(kappa1_);
-  *out++ = trigger_;
-  put(y2_);
-  put(rho2_);
-  put(xi2_);
-  put(kappa2_);
-  put(uhat1_);
-  put(uhat2_);
-  *out++ = q_d_;
-  *out++ = r_d_;
-}
+void PrescribedPerformanceController::GetSignals(double* out) const { WriteSignals(*this, out); }
 
 }  // namespace auv

@@ -10,6 +10,7 @@
 #include "auv/io/json.hpp"
 #include "auv/metrics.hpp"
 #include "auv/report/schema.hpp"
+#include "auv/simulator.hpp"
 
 namespace auv::report {
 namespace {
@@ -215,8 +216,9 @@ CheckRow Compare(const std::string& key, JsonView base, const JsonView* value, c
   row.value = Show(v);
   if (base.is_string() || v.is_string()) {  // outcomes
     if (base == v) return row;
-    const bool was_ok = base.is_string() && base.string() == "completed";
-    const bool is_ok = v.is_string() && v.string() == "completed";
+    const std::string completed = OutcomeName(Outcome::kCompleted);
+    const bool was_ok = base.is_string() && base.string() == completed;
+    const bool is_ok = v.is_string() && v.string() == completed;
     row.status = was_ok ? CheckStatus::kRegression : is_ok ? CheckStatus::kBetter : CheckStatus::kWorseWithinTolerance;
     row.note = "outcome changed";
     return row;

@@ -135,16 +135,39 @@ std::string PlotEach(const std::vector<std::string>& files,
 
 // ---------------------------------------------------------------- the figures of a set of runs
 
-// the columns of a run's data file, in order (gnuplot refers to them by index)
-const std::vector<std::string> kRunDataColumns = {"t",     "x",         "y",       "z",        "x_d",  "y_d", "z_d",
-                                                  "ex",    "ey",        "ez",      "err_norm", "u",    "v",   "w",
-                                                  "speed", "theta_deg", "psi_deg", "tau1",     "tau2", "tau3"};
-std::string Col(const std::string& name) {
-  const auto it = std::find(kRunDataColumns.begin(), kRunDataColumns.end(), name);
-  return std::to_string(it - kRunDataColumns.begin() + 1);
-}
+// the columns of a data file, by name: its header comment and gnuplot's 1-based index of each, so a
+// script names the columns it draws and a reordered file cannot draw the wrong one
+class DataColumns {
+ public:
+  DataColumns(std::initializer_list<const char*> names) : names_(names.begin(), names.end()) {}
+  /// "# PREFIX a b c\n"
+  std::string Header(const std::string& prefix = "") const {
+    std::string h = "#" + (prefix.empty() ? std::string() : " " + prefix);
+    for (const std::string& n : names_) h += " " + n;
+    return h + "\n";
+  }
+  /// gnuplot's index of a column ("3")
+  std::string operator[](const std::string& name) const {
+    const auto it = std::find(names_.begin(), names_.end(), name);
+    if (it == names_.end()) throw std::logic_error("figures: no data column " + name);
+    return std::to_string(it - names_.begin() + 1);
+  }
 
-// one run's data file (columns kRunDataColumns); updates the logged time range
+ private:
+  std::vector<std::string> names_;
+};
+
+// the columns of a run's data file
+const DataColumns kRunData = {"t",     "x",         "y",       "z",        "x_d",  "y_d", "z_d",
+                              "ex",    "ey",        "ez",      "err_norm", "u",    "v",   "w",
+                              "speed", "theta_deg", "psi_deg", "tau1",     "tau2", "tau3"};
+std::string Col(const std::string& name) { return kRunData[name]; }
+// a tune report's convergence, a fit report's residuals, a comparison table's metrics
+const DataColumns kConvergence = {"evaluation", "best_objective", "objective"};
+const DataColumns kResiduals = {"channel", "residual_rms", "prediction_error_rms"};
+const DataColumns kMetricBars = {"index", "label", "ours", "paper", "colour"};
+
+// one run's data file (columns kRunData); updates the logged time range
 std::string RunData(const LabelledLog& run, const FigureOptions& o, double* t0, double* t1) {
   const Log& log = *run.log;
   const char* names[] = {
@@ -154,9 +177,7 @@ std::string RunData(const LabelledLog& run, const FigureOptions& o, double* t0, 
   const bool has_err = log.has("err_norm");
   std::vector<std::size_t> thin = c;
   if (has_err) thin.push_back(log.column("err_norm"));
-  std::string dat = "# " + run.label + ":";
-  for (const std::string& col : kRunDataColumns) dat += " " + col;
-  dat += "\n";
+  std::string dat = kRunData.Header(run.label + ":");
   double psi_prev = 0, psi_unwrapped = 0;
   bool first = true;
   for (const std::size_t i : ThinnedRows(log, thin, o.max_points)) {
@@ -453,7 +474,7 @@ namespace {
 
 FigureSet ConvergenceFigure(JsonView j, const std::string& stem, const FigureOptions& o) {
   FigureSet set;
-  std::string dat = "# evaluation best_objective objective\n";
+  std::string dat = kConvergence.Header();
   bool positive = true, any = false;
   const JsonView conv = j.member("convergence");
   for (std::size_t i = 0; i < conv.size(); ++i) {
@@ -478,8 +499,8 @@ FigureSet ConvergenceFigure(JsonView j, const std::string& stem, const FigureOpt
   } else {
     if (positive) s.body += "set logscale y\n";
     s.body += "plot " + Quote(stem + "_convergence.dat") +
-              " using 1:3 with points pt 7 ps 0.5 lc rgb '#999999' title 'objective', " +
-              "'' using 1:2 with steps lw 2 lc rgb '#1f77b4' title 'best so far'\n";
+              " using 1:" + kConvergence["objective"] + " with points pt 7 ps 0.5 lc rgb '#999999' title 'objective', " +
+              "'' using 1:" + kConvergence["best_objective"] + " with steps lw 2 lc rgb '#1f77b4' title 'best so far'\n";
   }
   AddScript(s, o, &set);
   return set;
@@ -488,7 +509,7 @@ FigureSet ConvergenceFigure(JsonView j, const std::string& stem, const FigureOpt
 FigureSet ResidualFigure(JsonView j, const std::string& stem, const FigureOptions& o) {
   FigureSet set;
   const JsonView val = j.member("validation").member("prediction_error_rms");
-  std::string dat = "# channel residual_rms prediction_error_rms\n";
+  std::string dat = kResiduals.Header();
   bool positive = true, any = false;
   for (const auto& [ch, v] : j.member("residual_rms").members()) {
     const double r = v.is_number() ? v.number() : NAN;
@@ -509,8 +530,9 @@ FigureSet ResidualFigure(JsonView j, const std::string& stem, const FigureOption
     s.body += "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n";
     s.body += "set boxwidth 0.9\nset key top right\n";
     if (positive) s.body += "set logscale y\n";
-    s.body += "plot " + Quote(stem + "_residuals.dat") + " using 2:xtic(1) title 'training residual'";
-    if (val.exists()) s.body += ", '' using 3 title 'validation prediction error'";
+    s.body += "plot " + Quote(stem + "_residuals.dat") + " using " + kResiduals["residual_rms"] + ":xtic(" +
+              kResiduals["channel"] + ") title 'training residual'";
+    if (val.exists()) s.body += ", '' using " + kResiduals["prediction_error_rms"] + " title 'validation prediction error'";
     s.body += "\n";
   }
   AddScript(s, o, &set);
@@ -530,7 +552,7 @@ FigureSet MetricsFigure(JsonView j, const std::string& stem, const FigureOptions
   std::string dat;
   std::vector<bool> panel_has_data;
   for (const MetricInfo* m : metrics) {
-    dat += std::string("# ") + m->name + ": index label ours paper colour\n";
+    dat += kMetricBars.Header(std::string(m->name) + ":");
     bool any = false;
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const JsonView run = runs[i];
@@ -569,9 +591,14 @@ FigureSet MetricsFigure(JsonView j, const std::string& stem, const FigureOptions
     }
     s.body += "set yrange [0:*]\n";
     const std::string index = " index " + std::to_string(k);
-    s.body += "plot " + Quote(stem + "_metrics.dat") + index + " using ($1 - " + (has_paper ? "0.2" : "0") +
-              "):3:5:xtic(2) with boxes lc rgb variable notitle";
-    if (has_paper) s.body += ", ''" + index + " using ($1 + 0.2):4 with boxes fs empty lc rgb 'black' notitle";
+    const std::string at = "$" + kMetricBars["index"];
+    s.body += "plot " + Quote(stem + "_metrics.dat") + index + " using (" + at + " - " + (has_paper ? "0.2" : "0") +
+              "):" + kMetricBars["ours"] + ":" + kMetricBars["colour"] + ":xtic(" + kMetricBars["label"] +
+              ") with boxes lc rgb variable notitle";
+    if (has_paper) {
+      s.body += ", ''" + index + " using (" + at + " + 0.2):" + kMetricBars["paper"] +
+                " with boxes fs empty lc rgb 'black' notitle";
+    }
     s.body += "\n";
   }
   AddScript(s, o, &set);

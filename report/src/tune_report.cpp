@@ -130,24 +130,20 @@ Json ScenarioSetJson(const TuneJob& job, const TuneResult& r, bool training) {
   return arr;
 }
 
-// the objective of every evaluation and the best so far (feasible ones first)
+// the objective of every evaluation and the best so far, as the search judges it (tuner::Better:
+// feasible ones first, then the lower objective; among infeasible ones the lower violation)
 Json ConvergenceJson(const TuneJob& job, const TuneResult& r) {
   Json conv = Json::Array();
-  double best_so_far = HUGE_VAL;
-  bool best_feasible = false;
+  const tuner::PointValue* best = nullptr;
   for (const tuner::EvaluationRecord& e : r.search.history) {
     const bool feasible = e.value.Violation() <= job.search.constraint_tolerance;
-    if ((feasible && (!best_feasible || e.value.objective < best_so_far)) ||
-        (!feasible && !best_feasible && e.value.objective < best_so_far)) {
-      best_so_far = e.value.objective;
-      best_feasible = best_feasible || feasible;
-    }
+    if (!best || tuner::Better(e.value, *best, job.search.constraint_tolerance)) best = &e.value;
     conv.Push(Json::Object({{"evaluation", Json(e.index)},
                             {"phase", Json(e.phase)},
                             {"objective", Json(e.value.objective)},
                             {"feasible", Json(feasible)},
                             {"diverged", Json(e.value.failed > 0)},
-                            {"best_objective", Json(best_so_far)}}));
+                            {"best_objective", Json(best->objective)}}));
   }
   return conv;
 }

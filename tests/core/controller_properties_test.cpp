@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,41 @@ TEST_P(ControllerPropertyTest, OutputsAndSignalsStayFiniteOnRandomAdmissibleInpu
       }
     }
   }
+}
+
+TEST_P(ControllerPropertyTest, SignalsAreWrittenOncePerNameWithUniqueNames) {
+  const std::vector<std::string>& names = c().signal_names();
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+  // GetSignals writes exactly one value per name: the slot past the last stays untouched
+  const Sample s = RandomSamples(3u, 1)[0];
+  Input tau;
+  c().Reset();
+  c().Compute(0.0, s.m, s.ref, &tau);
+  const double sentinel = -123456.789;
+  std::vector<double> sig(names.size() + 1, sentinel);
+  c().GetSignals(sig.data());
+  EXPECT_EQ(sig.back(), sentinel);
+  if (!names.empty()) EXPECT_NE(sig[names.size() - 1], sentinel);
+}
+
+// the log columns of the model-based controller, as they were named before they came from one list
+TEST(ControllerSignalsTest, DcarcSignalNamesAreTheLogsColumns) {
+  const Scenario sc = LoadScenario("table1");
+  const ControllerInstance ci = MakeController("dcarc", "", sc);
+  const std::vector<std::string> expected{
+      "y1_1",           "y1_2",     "y1_3",        "y2_1",     "y2_2",        "q_d",      "r_d",
+      "th11_m11",       "th11_m22", "th11_m33",    "th11_Xu",  "th11_Xuu",    "th12_p12", "th12_Yv",
+      "th12_Yvv",       "th13_p13", "th13_Zw",     "th13_Zww", "th21_m33m11", "th21_Mq",  "th21_Mqq",
+      "th21_restoring", "th21_m55", "th22_m22m11", "th22_Nr",  "th22_Nrr",    "th22_m66", "dhat1_1",
+      "dhat1_2",        "dhat1_3",  "dhat2_1",     "dhat2_2",  "qd_dot",      "rd_dot"};
+  EXPECT_EQ(ci.controller->signal_names(), expected);
+  const ControllerInstance g = MakeController("gappc", "", sc);
+  const std::vector<std::string> gappc{
+      "y1_1",       "y1_2",    "y1_3",    "rho1_1",  "rho1_2",   "rho1_3",   "rho1_inf_1", "rho1_inf_2",
+      "rho1_inf_3", "xi1_1",   "xi1_2",   "xi1_3",   "kappa1_1", "kappa1_2", "kappa1_3",   "trigger",
+      "y2_1",       "y2_2",    "rho2_1",  "rho2_2",  "xi2_1",    "xi2_2",    "kappa2_1",   "kappa2_2",
+      "uhat1_1",    "uhat1_2", "uhat1_3", "uhat2_1", "uhat2_2",  "q_d",      "r_d"};
+  EXPECT_EQ(g.controller->signal_names(), gappc);
 }
 
 TEST_P(ControllerPropertyTest, ComputeDoesNotAllocate) {

@@ -15,9 +15,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "auv/controller_registry.hpp"
 #include "auv/fields.hpp"
 #include "auv/io/json.hpp"
 #include "auv/io/json_schema.hpp"
+#include "auv/simulator.hpp"
 #include "test_dir.hpp"
 
 namespace {
@@ -73,10 +75,16 @@ TEST(ReportSchemaTest, CompiledInSchemaIsTheCommittedFile) {
   EXPECT_EQ(auv::report::ReportSchemaText(), CommittedSchema());
 }
 
+TEST(ReportSchemaTest, TheSchemasOutcomesAreTheSimulatorsOutcomes) {
+  const json schema = json::parse(CommittedSchema());
+  std::vector<std::string> names(auv::kOutcomeNames.begin(), auv::kOutcomeNames.end());
+  EXPECT_EQ(schema["$defs"]["outcome"]["enum"].get<std::vector<std::string>>(), names);
+}
+
 TEST(ReportSchemaTest, RunReportsOfEveryControllerConform) {
   const std::string d = Dir("run");
   std::ofstream(d + "/short.json") << kShort;
-  for (const char* c : {"gappc", "ppc", "dcarc", "los_pid"}) {
+  for (const std::string& c : auv::ControllerNames()) {  // the registry: a new controller is tested too
     const std::string report = d + "/" + c + ".json";
     ASSERT_EQ(RunAuvtune("run " + d + "/short.json -q -c " + c + " --report " + report), 0) << c;
     EXPECT_TRUE(Conforms(report));

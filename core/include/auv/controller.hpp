@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cassert>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -82,6 +84,58 @@ struct ActuatorLimits {
     v.Field("tau23_max", &tau23_max, Positive(), "N m", "pitch and yaw moment limit (with saturate)");
   }
 };
+
+/// A controller's internal signals as one list: a controller that has signals lists them once, in a
+/// `template <class V> void VisitSignals(V& v) const` member, as v("trigger", scalar),
+/// v("y1", vector) (logged as y1_1 .. y1_n) or v("th11", {"m11", ...}, vector) (th11_m11 ...);
+/// its signal_names() and GetSignals() are SignalNamesOf(*this) and WriteSignals(*this, out), so
+/// a signal cannot be named but not written, or written in another order.
+namespace signals {
+class Names {
+ public:
+  void operator()(const char* name, double) { names.emplace_back(name); }
+  template <int N>
+  void operator()(const char* stem, const Eigen::Matrix<double, N, 1>&) {
+    for (int i = 0; i < N; ++i) names.push_back(std::string(stem) + "_" + std::to_string(i + 1));
+  }
+  template <int N>
+  void operator()(const char* stem, std::initializer_list<const char*> parts, const Eigen::Matrix<double, N, 1>&) {
+    assert(parts.size() == static_cast<std::size_t>(N) && "one name per component");
+    for (const char* p : parts) names.push_back(std::string(stem) + "_" + p);
+  }
+  std::vector<std::string> names;
+};
+class Writer {
+ public:
+  explicit Writer(double* out) : out_(out) {}
+  void operator()(const char*, double x) { *out_++ = x; }
+  template <int N>
+  void operator()(const char*, const Eigen::Matrix<double, N, 1>& v) {
+    for (int i = 0; i < N; ++i) *out_++ = v[i];
+  }
+  template <int N>
+  void operator()(const char*, std::initializer_list<const char*>, const Eigen::Matrix<double, N, 1>& v) {
+    for (int i = 0; i < N; ++i) *out_++ = v[i];
+  }
+
+ private:
+  double* out_;
+};
+}  // namespace signals
+
+/// The names C::VisitSignals lists, in order.
+template <class C>
+std::vector<std::string> SignalNamesOf(const C& controller) {
+  signals::Names n;
+  controller.VisitSignals(n);
+  return n.names;
+}
+/// CAUTION: hot loop (allocation-free). Writes the values C::VisitSignals lists, in order, to `out`.
+template <class C>
+void WriteSignals(const C& controller, double* out) {
+  signals::Writer w(out);
+  controller.VisitSignals(w);
+}
 
 /// A discrete-time controller running at a fixed period with a zero-order hold on its output.
 /// Compute() is called once per control period, at t = 0, period, 2 period, ...; it may update

@@ -146,6 +146,23 @@ class DcarcController final : public Controller {
   /// qd_dot, rd_dot. Estimates are the values after this step's update; q_d, r_d after the rate limit.
   const std::vector<std::string>& signal_names() const override;
   void GetSignals(double* out) const override;
+  /// The signals, once (controller.hpp).
+  template <class V>
+  void VisitSignals(V& v) const {
+    v("y1", y1_);
+    v("y2", y2_);
+    v("q_d", q_d_);
+    v("r_d", r_d_);
+    v("th11", {"m11", "m22", "m33", "Xu", "Xuu"}, th_.th11);
+    v("th12", {"p12", "Yv", "Yvv"}, th_.th12);
+    v("th13", {"p13", "Zw", "Zww"}, th_.th13);
+    v("th21", {"m33m11", "Mq", "Mqq", "restoring", "m55"}, th_.th21);
+    v("th22", {"m22m11", "Nr", "Nrr", "m66"}, th_.th22);
+    v("dhat1", dhat1_);
+    v("dhat2", dhat2_);
+    v("qd_dot", qd_dot_);
+    v("rd_dot", rd_dot_);
+  }
 
   const DcarcGains& gains() const { return gains_; }
   const DcarcParameters& estimates() const { return th_; }

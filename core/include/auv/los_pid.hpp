@@ -87,6 +87,16 @@ class LosPidController final : public Controller {
   void Compute(double t, const Measurement& m, const Reference& ref, Input* tau) override;
   const std::vector<std::string>& signal_names() const override;
   void GetSignals(double* out) const override;
+  /// The signals, once (controller.hpp): along/cross/vertical-track errors, then the commands.
+  template <class V>
+  void VisitSignals(V& v) const {
+    v("s_e", s_e_);
+    v("y_e", y_e_);
+    v("z_e", z_e_);
+    v("u_c", u_c_);
+    v("psi_c", psi_c_);
+    v("theta_c", theta_c_);
+  }
 
   const LosPidGains& gains() const { return gains_; }
 

@@ -171,6 +171,24 @@ class PrescribedPerformanceController final : public Controller {
   /// uhat are the values after this step's update; xi the clipped values.
   const std::vector<std::string>& signal_names() const override;
   void GetSignals(double* out) const override;
+  /// The signals, once (controller.hpp).
+  template <class V>
+  void VisitSignals(V& v) const {
+    v("y1", y1_);
+    v("rho1", rho1_);
+    v("rho1_inf", rho1_inf_);
+    v("xi1", xi1_);
+    v("kappa1", kappa1_);
+    v("trigger", trigger_);
+    v("y2", y2_);
+    v("rho2", rho2_);
+    v("xi2", xi2_);
+    v("kappa2", kappa2_);
+    v("uhat1", uhat1_);
+    v("uhat2", uhat2_);
+    v("q_d", q_d_);
+    v("r_d", r_d_);
+  }
 
   Envelope envelope() const { return envelope_; }
   /// The gains in use (for PPC the gaze fields are unused).

@@ -23,7 +23,7 @@ struct EntrySpec {
 
   void VisitFields(FieldVisitor& v) {
     v.Text("label", &label, "name of the entry in rows, summaries and figures", Presence::kRequired);
-    v.Text("controller", &controller, "gappc | ppc | dcarc | los_pid", Presence::kRequired);
+    v.Text("controller", &controller, "the controller (a name of the controller registry)", Presence::kRequired);
     v.Text("gains", &gains, "gains file (relative to the campaign; default: the controller's built-in gains)");
   }
 };
