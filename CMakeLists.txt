@@ -15,8 +15,17 @@ include(GNUInstallDirs)
 option(AUVTUNE_BUILD_FITTER "Build auv_fitter, the Ceres identification of the vehicle model" ON)
 option(AUVTUNE_BUILD_TUNER "Build auv_tuner, the NLopt gain tuner" ON)
 option(AUVTUNE_BUILD_APP "Build auv_report and the auvtune command-line tool (needs the fitter and the tuner)" ON)
-option(AUVTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(AUVTUNE_BUILD_BENCH "Build the Google Benchmark programs (needs the app)" ON)
+# the tests and benchmarks are for auvtune's own build: off when it is a subproject (add_subdirectory
+# or FetchContent of a downstream project), unless asked for
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_auv_top_level ON)
+else()
+  set(_auv_top_level OFF)
+endif()
+option(AUVTUNE_BUILD_TESTS "Build the GoogleTest suite (default: ON when auvtune is the top-level project)"
+       ${_auv_top_level})
+option(AUVTUNE_BUILD_BENCH "Build the Google Benchmark programs (needs the app; default: ON at top level)"
+       ${_auv_top_level})
 option(AUVTUNE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AUVTUNE_FUZZ "Build the libFuzzer targets of every reader (clang; instruments the whole tree)" OFF)
 if(AUVTUNE_BUILD_APP AND NOT (AUVTUNE_BUILD_FITTER AND AUVTUNE_BUILD_TUNER))

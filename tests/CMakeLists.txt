@@ -66,6 +66,7 @@ auv_test_executable(eval_tests
     eval/field_bytes_test.cpp)
 target_link_libraries(eval_tests PRIVATE auvtune::eval)
 auv_test_executable(campaign_tests
+    campaign/campaign_run_test.cpp
     campaign/statistics_test.cpp)
 target_link_libraries(campaign_tests PRIVATE auvtune::campaign)
 
