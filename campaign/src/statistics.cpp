@@ -107,6 +107,99 @@ Interval Proportion(const std::vector<bool>& hits, const BootstrapOptions& o) {
   return FromReplicates(p, &reps, o.confidence);
 }
 
+namespace {
+
+// the continued fraction of I_x(a, b) (modified Lentz), for x < (a + 1) / (a + b + 2)
+double BetaFraction(double x, double a, double b) {
+  constexpr double kTiny = 1e-300, kEps = 1e-16;
+  double c = 1.0, d = 1.0 - (a + b) * x / (a + 1.0);
+  if (std::abs(d) < kTiny) d = kTiny;
+  d = 1.0 / d;
+  double f = d;
+  for (int m = 1; m <= 10000; ++m) {
+    const double m2 = 2.0 * m;
+    // even step
+    double num = m * (b - m) * x / ((a + m2 - 1.0) * (a + m2));
+    d = 1.0 + num * d;
+    if (std::abs(d) < kTiny) d = kTiny;
+    c = 1.0 + num / c;
+    if (std::abs(c) < kTiny) c = kTiny;
+    d = 1.0 / d;
+    f *= d * c;
+    // odd step
+    num = -(a + m) * (a + b + m) * x / ((a + m2) * (a + m2 + 1.0));
+    d = 1.0 + num * d;
+    if (std::abs(d) < kTiny) d = kTiny;
+    c = 1.0 + num / c;
+    if (std::abs(c) < kTiny) c = kTiny;
+    d = 1.0 / d;
+    const double step = d * c;
+    f *= step;
+    if (std::abs(step - 1.0) < kEps) break;
+  }
+  return f;
+}
+
+// the x with I_x(a, b) = q, by bisection (I_x is increasing in x): 200 halvings reach the double
+double BetaQuantile(double q, double a, double b) {
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 200 && hi - lo > 0.0; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid == lo || mid == hi) break;
+    (BetaCdf(mid, a, b) < q ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// the standard normal quantile, by bisection on Phi(z) = erfc(-z / sqrt 2) / 2
+double NormalQuantile(double q) {
+  double lo = -40.0, hi = 40.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid == lo || mid == hi) break;
+    (0.5 * std::erfc(-mid / std::sqrt(2.0)) < q ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+double BetaCdf(double x, double a, double b) {
+  if (!(x > 0.0)) return 0.0;
+  if (!(x < 1.0)) return 1.0;
+  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) +
+                                b * std::log1p(-x));
+  if (x < (a + 1.0) / (a + b + 2.0)) return front * BetaFraction(x, a, b) / a;
+  return 1.0 - front * BetaFraction(1.0 - x, b, a) / b;  // the symmetry I_x(a, b) = 1 - I_{1-x}(b, a)
+}
+
+Interval ClopperPearson(long k, long n, double confidence) {
+  if (n <= 0 || k < 0 || k > n) return {kNaN, kNaN, kNaN};
+  const double alpha = 1.0 - confidence;
+  const double kd = static_cast<double>(k), nd = static_cast<double>(n);
+  Interval out;
+  out.value = kd / nd;
+  out.lo = k == 0 ? 0.0 : BetaQuantile(alpha / 2.0, kd, nd - kd + 1.0);
+  out.hi = k == n ? 1.0 : BetaQuantile(1.0 - alpha / 2.0, kd + 1.0, nd - kd);
+  return out;
+}
+
+double ClopperPearsonUpper(long k, long n, double confidence) {
+  if (n <= 0 || k < 0 || k > n) return kNaN;
+  if (k == n) return 1.0;
+  const double kd = static_cast<double>(k), nd = static_cast<double>(n);
+  return BetaQuantile(confidence, kd + 1.0, nd - kd);
+}
+
+Interval Wilson(double p, long n, double confidence) {
+  if (n <= 0 || !(p >= 0.0 && p <= 1.0)) return {kNaN, kNaN, kNaN};
+  const double z = NormalQuantile(1.0 - (1.0 - confidence) / 2.0), nd = static_cast<double>(n);
+  const double z2n = z * z / nd;
+  const double centre = (p + z2n / 2.0) / (1.0 + z2n);
+  const double half = z / (1.0 + z2n) * std::sqrt(p * (1.0 - p) / nd + z2n / (4.0 * nd));
+  return {p, std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
 PairedSummary SummarizePaired(const std::vector<double>& a, const std::vector<double>& b, const BootstrapOptions& o) {
   std::vector<double> d;
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
@@ -124,13 +217,13 @@ PairedSummary SummarizePaired(const std::vector<double>& a, const std::vector<do
     return w / static_cast<double>(x.size());
   };
   Rng rng(o.seed);
-  std::vector<double> r(d.size()), win_reps, median_reps;
+  std::vector<double> r(d.size()), median_reps;
   for (int k = 0; k < o.resamples; ++k) {
     for (double& v : r) v = d[Index(&rng, d.size())];
-    win_reps.push_back(win(r));
     median_reps.push_back(Median(r));
   }
-  s.win_rate = FromReplicates(win(d), &win_reps, o.confidence);
+  // a rate: the Wilson score interval (the count of wins may hold halves, for ties)
+  s.win_rate = Wilson(win(d), s.n, o.confidence);
   s.median_difference = FromReplicates(Median(d), &median_reps, o.confidence);
   return s;
 }

@@ -29,14 +29,13 @@ CampaignSummary Summarize(const Campaign& c, const std::vector<Row>& rows) {
   for (std::size_t e = 0; e < n_e; ++e) {
     EntrySummary es;
     es.label = c.entries[e].label;
-    std::vector<bool> diverged;
     for (const Row& r : rows) {
       if (r.entry != static_cast<int>(e)) continue;
       ++es.runs;
       es.completed += r.outcome == Outcome::kCompleted;
-      diverged.push_back(r.outcome != Outcome::kCompleted);
     }
-    es.divergence_rate = Proportion(diverged, c.bootstrap);
+    // a rate: the exact binomial interval (a bootstrap of 0 divergences in n would give [0, 0])
+    es.divergence_rate = ClopperPearson(es.runs - es.completed, es.runs, c.bootstrap.confidence);
     es.metrics.resize(n_m);
     s.entries.push_back(es);
   }

@@ -82,7 +82,9 @@ std::string CampaignMarkdown(const campaign::Campaign& c, const campaign::Campai
         " % percentile-bootstrap interval over the scenarios (" + std::to_string(c.bootstrap.resamples) +
         " resamples, seed " + std::to_string(c.bootstrap.seed) + "). Metrics are over the completed runs; " +
         "CVaR is the mean of the worst " + FormatSignificant(100 * (1 - c.bootstrap.cvar_alpha), 4) + " %.\n\n";
-  md += "## Divergence\n\n| entry | runs | completed | divergence rate |\n|---|---:|---:|---|\n";
+  md += "## Divergence\n\nThe divergence rate's interval is the exact binomial (Clopper-Pearson) one at " +
+        std::to_string(pct) + " %: it covers the true rate at least that often for any number of runs, and is not "
+        "[0, 0] when no run diverged.\n\n| entry | runs | completed | divergence rate |\n|---|---:|---:|---|\n";
   for (const campaign::EntrySummary& es : s.entries) {
     md += "| " + es.label + " | " + std::to_string(es.runs) + " | " + std::to_string(es.completed) + " | " +
           Cell(es.divergence_rate, 4) + " |\n";
@@ -100,7 +102,8 @@ std::string CampaignMarkdown(const campaign::Campaign& c, const campaign::Campai
     }
   }
   md += "\n## Paired comparisons (the same scenarios)\n\n";
-  md += "Win rate: the fraction of scenarios on which A's value is lower (a tie counts one half). Median A - B: "
+  md += "Win rate: the fraction of scenarios on which A's value is lower (a tie counts one half), with its Wilson "
+        "score interval. Median A - B: "
         "the median paired difference (negative: A better).\n\n";
   md += "| A | B | metric | pairs | A's win rate | median A - B |\n|---|---|---|---:|---|---|\n";
   for (const campaign::PairSummary& p : s.pairs) {

@@ -101,3 +101,85 @@ TEST(StatisticsTest, PairedStatisticsOnConstructedCases) {
 
 }  // namespace
 }  // namespace auv::campaign
+
+namespace auv::campaign {
+namespace {
+
+// P(X <= k) for X ~ Binomial(n, p), summed directly (independent of the beta function)
+double BinomialCdf(long k, long n, double p) {
+  double sum = 0.0;
+  for (long i = 0; i <= k; ++i) {
+    sum += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) + i * std::log(p) +
+                    (n - i) * std::log1p(-p));
+  }
+  return sum;
+}
+
+TEST(RateIntervalTest, ClopperPearsonOfNoFailureIn3000IsTheKnownBound) {
+  // one-sided 95 %: 1 - 0.05^(1/n) exactly when k = 0
+  EXPECT_NEAR(ClopperPearsonUpper(0, 3000, 0.95), 1.0 - std::pow(0.05, 1.0 / 3000.0), 1e-12);
+  EXPECT_NEAR(ClopperPearsonUpper(0, 3000, 0.95), 0.000998079, 1e-9);  // 0.0998 %
+  EXPECT_NEAR(ClopperPearsonUpper(0, 300, 0.95), 0.0099363, 1e-6);    // "0 of 300 is at most 1.0 %"
+  const Interval none = ClopperPearson(0, 300, 0.95);
+  EXPECT_EQ(none.value, 0.0);
+  EXPECT_EQ(none.lo, 0.0);
+  EXPECT_GT(none.hi, 0.01);  // not [0, 0]: two-sided 95 % is 1 - 0.025^(1/300) = 1.22 %
+  EXPECT_NEAR(none.hi, 1.0 - std::pow(0.025, 1.0 / 300.0), 1e-12);
+}
+
+TEST(RateIntervalTest, ClopperPearsonOfThreeIn300MatchesTheBinomialTails) {
+  const Interval i = ClopperPearson(3, 300, 0.95);
+  EXPECT_DOUBLE_EQ(i.value, 0.01);
+  // the values of an exact binomial test (R's binom.test(3, 300)), and the defining tails:
+  // P(X >= 3 | lo) = 0.025 and P(X <= 3 | hi) = 0.025
+  EXPECT_NEAR(i.lo, 0.0020670, 1e-6);
+  EXPECT_NEAR(i.hi, 0.0289445, 1e-6);
+  EXPECT_NEAR(1.0 - BinomialCdf(2, 300, i.lo), 0.025, 1e-9);
+  EXPECT_NEAR(BinomialCdf(3, 300, i.hi), 0.025, 1e-9);
+  // all successes: the mirror image
+  const Interval all = ClopperPearson(300, 300, 0.95);
+  EXPECT_EQ(all.hi, 1.0);
+  EXPECT_NEAR(all.lo, std::pow(0.025, 1.0 / 300.0), 1e-12);
+  EXPECT_TRUE(std::isnan(ClopperPearson(0, 0, 0.95).value));
+}
+
+TEST(RateIntervalTest, ClopperPearsonCoversAtLeastItsLevel) {
+  // exact coverage over every outcome k of Binomial(n, p), for a few n and p: at least 95 %
+  for (long n : {10L, 50L, 300L}) {
+    std::vector<Interval> iv;
+    for (long k = 0; k <= n; ++k) iv.push_back(ClopperPearson(k, n, 0.95));
+    for (double p : {0.001, 0.01, 0.1, 0.37, 0.9}) {
+      double covered = 0.0;
+      for (long k = 0; k <= n; ++k) {
+        const double pk = BinomialCdf(k, n, p) - (k > 0 ? BinomialCdf(k - 1, n, p) : 0.0);
+        if (iv[k].lo <= p && p <= iv[k].hi) covered += pk;
+      }
+      EXPECT_GE(covered, 0.95 - 1e-9) << "n " << n << " p " << p;
+    }
+  }
+}
+
+TEST(RateIntervalTest, BetaCdfMatchesClosedForms) {
+  // I_x(1, 1) = x; I_x(a, 1) = x^a; I_x(1, b) = 1 - (1 - x)^b; symmetry I_x(a, b) = 1 - I_(1-x)(b, a)
+  for (double x : {0.01, 0.3, 0.5, 0.9, 0.999}) {
+    EXPECT_NEAR(BetaCdf(x, 1, 1), x, 1e-14);
+    EXPECT_NEAR(BetaCdf(x, 3.5, 1), std::pow(x, 3.5), 1e-13);
+    EXPECT_NEAR(BetaCdf(x, 1, 7), 1.0 - std::pow(1.0 - x, 7), 1e-13);
+    EXPECT_NEAR(BetaCdf(x, 2.5, 40), 1.0 - BetaCdf(1.0 - x, 40, 2.5), 1e-13);
+  }
+  EXPECT_EQ(BetaCdf(0.0, 2, 3), 0.0);
+  EXPECT_EQ(BetaCdf(1.0, 2, 3), 1.0);
+}
+
+TEST(RateIntervalTest, WilsonIntervalOfAWinRate) {
+  // p = 0.5 of 100 at 95 %: 0.5 -+ 1.96 * 0.5 / sqrt(100 + 1.96^2) ... the known [0.4038, 0.5962]
+  const Interval w = Wilson(0.5, 100, 0.95);
+  EXPECT_NEAR(w.lo, 0.40383, 1e-5);
+  EXPECT_NEAR(w.hi, 0.59617, 1e-5);
+  const Interval zero = Wilson(0.0, 20, 0.95);
+  EXPECT_EQ(zero.lo, 0.0);
+  EXPECT_NEAR(zero.hi, 0.16113, 1e-5);  // z^2 / (n + z^2)
+}
+
+}  // namespace
+}  // namespace auv::campaign

@@ -36,13 +36,28 @@ struct MetricSummary {
 /// The summary of `values` (non-finite values are left out).
 MetricSummary Summarize(const std::vector<double>& values, const BootstrapOptions& o);
 
-/// The fraction of true values, with its bootstrap interval.
+/// The fraction of true values, with its bootstrap interval. For a rate (divergences, failures) use
+/// ClopperPearson: a percentile bootstrap of 0 hits in n gives [0, 0].
 Interval Proportion(const std::vector<bool>& hits, const BootstrapOptions& o);
+
+/// I_x(a, b) = P(X <= x) for X ~ Beta(a, b), a, b > 0 (Lentz's continued fraction).
+double BetaCdf(double x, double a, double b);
+/// The exact (Clopper-Pearson) interval of a binomial rate: `k` successes in `n` trials, two-sided
+/// at `confidence`: lo = B^-1(alpha/2; k, n - k + 1) (0 when k = 0), hi = B^-1(1 - alpha/2; k + 1,
+/// n - k) (1 when k = n), alpha = 1 - confidence. Covers the true rate with probability at least
+/// `confidence` for every n, unlike a normal or bootstrap interval near 0 and 1. n = 0: NaN.
+Interval ClopperPearson(long k, long n, double confidence);
+/// The one-sided Clopper-Pearson upper bound: the rate is at most this with probability at least
+/// `confidence` (0 of 3,000 at 0.95: 1 - 0.05^(1/3000) = 0.0998 %).
+double ClopperPearsonUpper(long k, long n, double confidence);
+/// The Wilson score interval of a proportion `p` of `n` trials, two-sided at `confidence` (for win
+/// rates, where a tie counts one half, so the count need not be an integer).
+Interval Wilson(double p, long n, double confidence);
 
 /// Entry a against entry b on the same scenarios: pairs where both values are finite.
 struct PairedSummary {
   long n{0};
-  Interval win_rate;           // fraction of pairs with a < b (a tie counts one half)
+  Interval win_rate;           // fraction of pairs with a < b (a tie counts one half); Wilson interval
   Interval median_difference;  // median of a - b (negative: a better)
 };
 PairedSummary SummarizePaired(const std::vector<double>& a, const std::vector<double>& b, const BootstrapOptions& o);
