@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <memory>
+#include <set>
 
 #include "auv/io/field_io.hpp"
 #include "auv/io/files.hpp"
 #include "auv/log.hpp"
+#include "auv/scenario_file.hpp"
+#include "auv/suite_file.hpp"
 #include "embedded_configs.hpp"
 
 namespace auv {
@@ -109,96 +113,100 @@ bool IsFileStem(const std::string& s) {
 
 // ---------------------------------------------------------------- scenario parts
 
-VehicleParams ReadVehicleObject(JsonView obj, const Location& where) {
-  VehicleParams p;
-  ObjectReader r(obj, where, true);
-  r.TakeString("name", "");
-  r.TakeString("description", "");
-  p.VisitFields(r);
-  r.Finish();
-  try {
-    p.Validate();
-  } catch (const ConfigError& e) {
-    throw e.Within(where.file, where.path);
+// the files that ObjectOrFile fields name, relative to the file being read (on disk or embedded)
+class ConfigFiles final : public io::FileResolver {
+ public:
+  explicit ConfigFiles(Source from) : from_(std::move(from)) {}
+  File Open(const std::string& ref, const Location& at) const override {
+    Source s = ReadReference(from_, at, ref);
+    File f;
+    f.doc = s.Parse();
+    f.root = s.Root();
+    f.files = std::make_shared<ConfigFiles>(std::move(s));
+    return f;
   }
-  return p;
+
+ private:
+  Source from_;
+};
+
+// a vehicle file's document (every field of the vehicle table, optional name and description)
+VehicleFile ReadVehicleFile(JsonView obj, const Location& where) {
+  VehicleFile f;
+  io::ReadStruct(obj, where, &f, true);
+  return f;
 }
 
-// a vehicle given inline (object) or as a path to a vehicle file (string)
-VehicleParams ReadVehicleRef(JsonView v, const Source& src, const Location& at) {
-  if (v.is_string()) {
-    const Source ref = ReadReference(src, at, v.string());
-    const Json j = ref.Parse();
-    return ReadVehicleObject(j, ref.Root());
-  }
-  if (v.is_object()) return ReadVehicleObject(v, at);
-  throw at.Error(v.Shown(), "must be a vehicle object or the path of a vehicle file");
-}
-
-// {"factor": f} or {"vehicle": inline vehicle or the path of a vehicle file, e.g. a fitted one}
-NominalModel ReadNominalModel(JsonView v, const Source& src, const Location& at) {
+// the nominal model read at `at` of `src` (`v` is {"factor": f} or {"vehicle": object or path})
+NominalModel NominalOf(const NominalModelFile& file, JsonView v, const Location& at) {
   NominalModel nm;
-  ObjectReader r(v, at);
-  r.Field("factor", &nm.factor, Positive(), "-", "");
-  if (const JsonView vv = r.Take("vehicle"); vv.exists()) {
-    if (v.member("factor").exists()) throw r.Error("vehicle", vv.Shown(), "give either factor or vehicle, not both");
+  nm.factor = file.factor;
+  if (const JsonView vv = v.member("vehicle"); vv.exists()) {
+    if (v.member("factor").exists()) throw at.At("vehicle").Error(vv.Shown(), "give either factor or vehicle, not both");
     nm.explicit_vehicle = true;
-    nm.vehicle = ReadVehicleRef(vv, src, at.At("vehicle"));
+    nm.vehicle = file.vehicle.params;
   }
-  r.Finish();
   return nm;
+}
+
+// the one rule between the nominal model's fields, checked before either is read
+void CheckNominal(JsonView v, const Location& at) {
+  if (v.member("vehicle").exists() && v.member("factor").exists()) {
+    throw at.At("vehicle").Error(v.member("vehicle").Shown(), "give either factor or vehicle, not both");
+  }
+}
+
+
+// a part's own rules (Validate), located at its path
+template <class F>
+void Located(const Source& src, const char* path, F&& validate) {
+  try {
+    validate();
+  } catch (const ConfigError& e) {
+    throw e.Within(src.display, path);
+  }
 }
 
 Scenario ParseScenarioSource(const Source& src) {
   const Json doc = src.Parse();
+  ScenarioFile file;
+  // a waypoint mission replaces the paper's segments (giving both is an error of Validate)
+  const JsonView trajectory = doc.view().member("trajectory");
+  if (trajectory.member("waypoints").exists() || trajectory.member("survey").exists()) {
+    file.trajectory.segments.clear();
+  }
+  CheckNominal(doc.view().member("nominal_model"), src.Root().At("nominal_model"));
+  const ConfigFiles files(src);
+  ObjectReader r(doc, src.Root());
+  r.SetFiles(&files);
+  file.VisitFields(r);
+  r.Finish();
+  if (file.name.empty()) throw src.Root().At("name").Error("\"\"", "must be a non-empty string");
+
   Scenario sc;
   sc.source = src.display;
-  ObjectReader r(doc, src.Root());
-  sc.name = r.TakeString("name", "", Presence::kRequired);
-  if (sc.name.empty()) throw r.Error("name", "\"\"", "must be a non-empty string");
-  sc.description = r.TakeString("description", "");
-  if (const JsonView v = r.Take("vehicle"); v.exists()) sc.vehicle = ReadVehicleRef(v, src, src.Root().At("vehicle"));
-  if (const JsonView v = r.Take("nominal_model"); v.exists()) {
-    sc.nominal = ReadNominalModel(v, src, src.Root().At("nominal_model"));
-  }
-  if (const JsonView v = r.Take("current"); v.exists()) io::ReadStruct(v, src.Root().At("current"), &sc.current);
-  if (const JsonView v = r.Take("trajectory"); v.exists()) {
-    // a waypoint mission replaces the paper's segments (giving both is an error of Validate)
-    if (v.member("waypoints").exists() || v.member("survey").exists()) sc.trajectory.segments.clear();
-    io::ReadStruct(v, src.Root().At("trajectory"), &sc.trajectory);
-    try {
-      Trajectory check(sc.trajectory);  // blends longer than their segment, and mission geometry, are found here
-    } catch (const ConfigError& e) {
-      throw e.Within(src.display, "/trajectory");
-    }
-  }
-  if (const JsonView v = r.Take("initial_state"); v.exists()) {
-    io::ReadStruct(v, src.Root().At("initial_state"), &sc.initial);
-  }
-  io::ReadStruct(r.Take("sim", Presence::kRequired), src.Root().At("sim"), &sc.sim);
-  if (const JsonView v = r.Take("metrics"); v.exists()) io::ReadStruct(v, src.Root().At("metrics"), &sc.metrics);
-  if (const JsonView v = r.Take("actuators"); v.exists()) {
-    io::ReadStruct(v, src.Root().At("actuators"), &sc.actuators);
-    try {
-      sc.actuators.Validate();
-    } catch (const ConfigError& e) {
-      throw e.Within(src.display, "/actuators");
-    }
-  }
-  if (const JsonView v = r.Take("sensors"); v.exists()) {
-    io::ReadStruct(v, src.Root().At("sensors"), &sc.sensors);
-    try {
-      sc.sensors.Validate(sc.sim.control_period);
-    } catch (const ConfigError& e) {
-      throw e.Within(src.display, "/sensors");
-    }
-  }
-  r.Finish();
-  try {
-    sc.Validate();
-  } catch (const ConfigError& e) {
-    throw e.Within(src.display, "");
-  }
+  sc.name = file.name;
+  sc.description = file.description;
+  sc.vehicle = file.vehicle.params;
+  sc.nominal = NominalOf(file.nominal_model, doc.view().member("nominal_model"), src.Root().At("nominal_model"));
+  sc.current = file.current;
+  sc.trajectory = file.trajectory;
+  sc.initial = file.initial_state;
+  sc.sim = file.sim;
+  sc.metrics = file.metrics;
+  sc.actuators = file.actuators;
+  sc.sensors = file.sensors;
+  // each part's own rules, where it was read; then the rules that join them
+  Located(src, "/current", [&] { sc.current.Validate(); });
+  Located(src, "/trajectory", [&] {
+    sc.trajectory.Validate();
+    Trajectory check(sc.trajectory);  // blends longer than their segment, and mission geometry, are found here
+  });
+  Located(src, "/sim", [&] { sc.sim.Validate(); });
+  Located(src, "/metrics", [&] { sc.metrics.Validate(); });
+  Located(src, "/actuators", [&] { sc.actuators.Validate(); });
+  Located(src, "/sensors", [&] { sc.sensors.Validate(sc.sim.control_period); });
+  Located(src, "", [&] { sc.Validate(); });
   return sc;
 }
 
@@ -226,34 +234,6 @@ std::unique_ptr<Gains> ReadGains(const ControllerType& type, const Source& src) 
 
 // ---------------------------------------------------------------- suites
 
-// {"name", "label", "gains", "nominal_model"}: one controller entry of a suite
-SuiteController ReadSuiteController(JsonView v, const Source& src, const Location& at) {
-  ObjectReader r(v, at);
-  SuiteController c;
-  c.name = r.TakeString("name", "", Presence::kRequired);
-  FindControllerType(c.name, at.path + "/name");  // the message names the suite below
-  c.label = r.TakeString("label", c.name);
-  if (!IsFileStem(c.label)) {
-    throw r.Error("label", "\"" + c.label + "\"", "must match [A-Za-z0-9_-]+ (it names the figure files)");
-  }
-  const std::string gains = r.TakeString("gains", "");
-  if (!gains.empty()) {
-    ReadReference(src, at.At("gains"), gains);  // exists, or fails here naming the suite
-    c.gains_path = ResolvedPath(src, gains);
-  }
-  if (const JsonView nm = r.Take("nominal_model"); nm.exists()) {
-    c.has_nominal = true;
-    c.nominal = ReadNominalModel(nm, src, at.At("nominal_model"));
-  }
-  r.Finish();
-  return c;
-}
-
-// the published values of one table: {label: {metric: value}} for the paper's metrics
-void ReadPaperValues(JsonView v, const Suite& suite, const Location& at, SuiteScenario* s);
-// the improvements and rank claims of one table
-void ReadClaims(ObjectReader* r, const Suite& suite, SuiteScenario* s);
-
 const SuiteController* FindLabel(const Suite& suite, const std::string& label) {
   for (const SuiteController& c : suite.controllers) {
     if (c.label == label) return &c;
@@ -270,112 +250,139 @@ void CheckPaperMetric(const Location& at, const std::string& m) {
   if (!info || !info->paper) throw at.Error("\"" + m + "\"", "must be one of " + MetricNames(true));
 }
 
-void ReadPaperValues(JsonView v, const Suite& suite, const Location& at, SuiteScenario* s) {
-  ObjectReader pr(v, at);
-  for (const auto& [label, row_json] : v.members()) {
-    pr.Take(label.c_str());
-    CheckLabel(suite, at.At(label), label);
-    ObjectReader rr(row_json, at.At(label), true);
-    PaperRow row;
-    for (const MetricInfo& m : MetricTable()) {
-      if (m.paper) rr.Field(m.name, &row[m.name], NonNegative(), m.unit, m.doc);
-    }
-    rr.Finish();
-    s->paper[label] = row;
+// one controller entry of a suite, resolved: the registry's controller, its label and gains file
+SuiteController ResolveSuiteController(const SuiteControllerFile& f,
+                                       JsonView v,
+                                       const Source& src,
+                                       const Location& at) {
+  SuiteController c;
+  c.name = f.name;
+  try {
+    FindControllerType(c.name, at.path + "/name");
+  } catch (const ConfigError& e) {
+    throw e.file().empty() ? e.Within(src.display, "") : e;  // the message names the suite
   }
+  c.label = v.member("label").exists() ? f.label : c.name;
+  if (!IsFileStem(c.label)) {
+    throw at.At("label").Error("\"" + c.label + "\"", "must match [A-Za-z0-9_-]+ (it names the figure files)");
+  }
+  if (!f.gains.empty()) {
+    ReadReference(src, at.At("gains"), f.gains);  // exists, or fails here naming the suite
+    c.gains_path = ResolvedPath(src, f.gains);
+  }
+  if (const JsonView nm = v.member("nominal_model"); nm.exists()) {
+    c.has_nominal = true;
+    c.nominal = NominalOf(f.nominal_model, nm, at.At("nominal_model"));
+  }
+  return c;
 }
 
-void ReadClaims(ObjectReader* r, const Suite& suite, SuiteScenario* s) {
-  if (const JsonView imps = r->Take("improvements"); imps.exists()) {
-    if (!imps.is_array()) throw r->Error("improvements", imps.Shown(), "must be an array");
-    for (std::size_t k = 0; k < imps.size(); ++k) {
-      const Location at = r->where().At("improvements").At(k);
-      ObjectReader ir(imps[k], at, true);
-      ImprovementClaim c;
-      c.controller = ir.TakeString("controller", "");
-      c.baseline = ir.TakeString("baseline", "");
-      c.metric = ir.TakeString("metric", "");
-      CheckLabel(suite, at.At("controller"), c.controller);
-      CheckLabel(suite, at.At("baseline"), c.baseline);
-      CheckPaperMetric(at.At("metric"), c.metric);
-      ir.Field("paper_percent", &c.paper_percent, AnyFinite(), "%", "");
-      ir.Finish();
-      s->improvements.push_back(c);
-    }
-  }
-  if (const JsonView cl = r->Take("claims"); cl.exists()) {
-    if (!cl.is_array()) throw r->Error("claims", cl.Shown(), "must be an array");
-    for (std::size_t k = 0; k < cl.size(); ++k) {
-      const Location at = r->where().At("claims").At(k);
-      ObjectReader ir(cl[k], at, true);
-      RankClaim c;
-      c.text = ir.TakeString("text", "");
-      c.controller = ir.TakeString("controller", "");
-      c.metric = ir.TakeString("metric", "");
-      CheckPaperMetric(at.At("metric"), c.metric);
-      const std::string rank = ir.TakeString("rank", "");
-      if (rank != "lowest" && rank != "highest")
-        throw ir.Error("rank", "\"" + rank + "\"", "must be \"lowest\" or \"highest\"");
-      c.highest = rank == "highest";
-      ir.Texts("among", &c.among, "");
-      CheckLabel(suite, at.At("controller"), c.controller);
-      for (const std::string& n : c.among) CheckLabel(suite, at.At("among"), n);
-      if (std::find(c.among.begin(), c.among.end(), c.controller) == c.among.end()) {
-        throw ir.Error("among", cl[k].member("among").Shown(), "must include the claim's controller");
-      }
-      ir.Finish();
-      s->claims.push_back(c);
-    }
-  }
-}
-
-SuiteScenario ReadSuiteScenario(JsonView v, const Source& src, const Suite& suite, const Location& at) {
-  ObjectReader r(v, at);
+// one table of a suite, resolved: its scenario read, its values and claims checked against the labels
+SuiteScenario ResolveSuiteScenario(const SuiteScenarioFile& f,
+                                   JsonView v,
+                                   const Source& src,
+                                   const Suite& suite,
+                                   const Location& at) {
   SuiteScenario s;
-  s.table = r.TakeString("table", "", Presence::kRequired);
-  if (!IsFileStem(s.table))
-    throw r.Error("table", "\"" + s.table + "\"", "must match [A-Za-z0-9_-]+ (it names the output files)");
-  for (const SuiteScenario& prev : suite.scenarios) {
-    if (prev.table == s.table) throw r.Error("table", "\"" + s.table + "\"", "table name used twice in the suite");
+  s.table = f.table;
+  if (!IsFileStem(s.table)) {
+    throw at.At("table").Error("\"" + s.table + "\"", "must match [A-Za-z0-9_-]+ (it names the output files)");
   }
-  s.title = r.TakeString("title", s.table);
-  s.scenario =
-      ParseScenarioSource(ReadReference(src, at.At("scenario"), r.TakeString("scenario", "", Presence::kRequired)));
-  if (const JsonView p = r.Take("paper"); p.exists()) ReadPaperValues(p, suite, at.At("paper"), &s);
-  ReadClaims(&r, suite, &s);
-  r.Finish();
+  for (const SuiteScenario& prev : suite.scenarios) {
+    if (prev.table == s.table) throw at.At("table").Error("\"" + s.table + "\"", "table name used twice in the suite");
+  }
+  s.title = v.member("title").exists() ? f.title : s.table;
+  s.scenario = ParseScenarioSource(ReadReference(src, at.At("scenario"), f.scenario));
+  for (const auto& [label, row] : f.paper) s.paper[label] = row.values;
+  for (std::size_t k = 0; k < f.improvements.size(); ++k) {
+    const Location ia = at.At("improvements").At(k);
+    const ImprovementFile& i = f.improvements[k];
+    CheckLabel(suite, ia.At("controller"), i.controller);
+    CheckLabel(suite, ia.At("baseline"), i.baseline);
+    CheckPaperMetric(ia.At("metric"), i.metric);
+    s.improvements.push_back({i.controller, i.baseline, i.metric, i.paper_percent});
+  }
+  for (std::size_t k = 0; k < f.claims.size(); ++k) {
+    const Location ca = at.At("claims").At(k);
+    const ClaimFile& c = f.claims[k];
+    CheckPaperMetric(ca.At("metric"), c.metric);
+    if (c.rank != "lowest" && c.rank != "highest") {
+      throw ca.At("rank").Error("\"" + c.rank + "\"", "must be \"lowest\" or \"highest\"");
+    }
+    CheckLabel(suite, ca.At("controller"), c.controller);
+    for (const std::string& n : c.among) CheckLabel(suite, ca.At("among"), n);
+    if (std::find(c.among.begin(), c.among.end(), c.controller) == c.among.end()) {
+      throw ca.At("among").Error(v.member("claims")[k].member("among").Shown(), "must include the claim's controller");
+    }
+    RankClaim rc;
+    rc.controller = c.controller;
+    rc.metric = c.metric;
+    rc.highest = c.rank == "highest";
+    rc.among = c.among;
+    rc.text = c.text;
+    s.claims.push_back(rc);
+  }
   return s;
+}
+
+// the labels of a suite's controllers, as its text gives them (for the checks made before reading)
+std::vector<std::string> LabelsIn(JsonView doc) {
+  std::vector<std::string> labels;
+  const JsonView cs = doc.member("controllers");
+  for (std::size_t i = 0; cs.is_array() && i < cs.size(); ++i) {
+    const JsonView l = cs[i].member("label"), n = cs[i].member("name");
+    if (l.is_string()) labels.push_back(l.string());
+    else if (n.is_string()) labels.push_back(n.string());
+  }
+  return labels;
 }
 
 Suite ParseSuiteSource(const Source& src) {
   const Json doc = src.Parse();
+  // a paper value of a label the suite does not have is reported before its values are read
+  const std::vector<std::string> labels = LabelsIn(doc.view());
+  const JsonView ss = doc.view().member("scenarios");
+  for (std::size_t i = 0; ss.is_array() && i < ss.size(); ++i) {
+    const JsonView paper = ss[i].member("paper");
+    if (!paper.is_object()) continue;
+    for (const auto& [label, row] : paper.members()) {
+      if (std::find(labels.begin(), labels.end(), label) == labels.end()) {
+        throw src.Root().At("scenarios").At(i).At("paper").At(label).Error(
+            "\"" + label + "\"", "must name a controller label of this suite");
+      }
+    }
+  }
+  const JsonView cs = doc.view().member("controllers");
+  for (std::size_t i = 0; cs.is_array() && i < cs.size(); ++i) {
+    CheckNominal(cs[i].member("nominal_model"), src.Root().At("controllers").At(i).At("nominal_model"));
+  }
+  SuiteFile file;
+  const ConfigFiles files(src);
+  ObjectReader r(doc, src.Root());
+  r.SetFiles(&files);
+  file.VisitFields(r);
+  r.Finish();
+
   Suite suite;
   suite.source = src.display;
-  ObjectReader r(doc, src.Root());
-  suite.name = r.TakeString("name", "", Presence::kRequired);
-  suite.description = r.TakeString("description", "");
-  const JsonView cs = r.Take("controllers", Presence::kRequired);
-  if (!cs.is_array() || cs.size() == 0) throw r.Error("controllers", cs.Shown(), "must be a non-empty array");
-  for (std::size_t i = 0; i < cs.size(); ++i) {
+  suite.name = file.name;
+  suite.description = file.description;
+  if (file.controllers.empty()) throw r.Error("controllers", "[]", "must be a non-empty array");
+  for (std::size_t i = 0; i < file.controllers.size(); ++i) {
     const Location at = src.Root().At("controllers").At(i);
-    SuiteController c;
-    try {
-      c = ReadSuiteController(cs[i], src, at);
-    } catch (const ConfigError& e) {
-      throw e.file().empty() ? e.Within(src.display, "") : e;
-    }
+    const SuiteController c =
+        ResolveSuiteController(file.controllers[i], doc.view().member("controllers")[i], src, at);
     if (FindLabel(suite, c.label)) {
       throw at.At(c.label == c.name ? "name" : "label")
           .Error("\"" + c.label + "\"", "controller listed twice in the suite (give each entry its own label)");
     }
     suite.controllers.push_back(c);
   }
-  const JsonView ss = r.Take("scenarios", Presence::kRequired);
-  if (!ss.is_array() || ss.size() == 0) throw r.Error("scenarios", ss.Shown(), "must be a non-empty array");
-  for (std::size_t i = 0; i < ss.size(); ++i) {
-    suite.scenarios.push_back(ReadSuiteScenario(ss[i], src, suite, src.Root().At("scenarios").At(i)));
+  if (file.scenarios.empty()) throw r.Error("scenarios", "[]", "must be a non-empty array");
+  for (std::size_t i = 0; i < file.scenarios.size(); ++i) {
+    suite.scenarios.push_back(
+        ResolveSuiteScenario(file.scenarios[i], ss[i], src, suite, src.Root().At("scenarios").At(i)));
   }
-  r.Finish();
   // every gains file is read and validated now, before any run or output
   for (const SuiteController& c : suite.controllers)
     MakeController(c.name, c.gains_path, suite.scenarios.front().scenario);
@@ -397,7 +404,7 @@ Scenario ParseScenario(const std::string& text, const std::string& display_name,
 VehicleParams LoadVehicle(const std::string& path) {
   const Source src = ReadFileOrEmbedded(path);
   const Json doc = src.Parse();
-  return ReadVehicleObject(doc, src.Root());
+  return ReadVehicleFile(doc, src.Root()).params;
 }
 
 Suite LoadSuite(const std::string& name_or_path) { return ParseSuiteSource(ReadNamed(name_or_path, "suites")); }
@@ -409,7 +416,7 @@ Suite ParseSuite(const std::string& text, const std::string& display_name, const
 VehicleParams ParseVehicle(const std::string& text, const std::string& display_name) {
   const Source src{display_name, ".", text};
   const Json doc = src.Parse();
-  return ReadVehicleObject(doc, src.Root());
+  return ReadVehicleFile(doc, src.Root()).params;
 }
 
 std::unique_ptr<Gains> ParseGains(const ControllerType& type,
@@ -526,21 +533,26 @@ Json VehicleJson(const VehicleParams& p, const std::string& name, const std::str
 
 std::string FieldReferenceMarkdown() {
   std::string out;
-  out += io::FieldDocs("Vehicle (`vehicle`, files in `configs/vehicles/`)",
-                       "The paper's fields (`m11` to `pitch_munk`) are required in a vehicle file or inline vehicle "
-                       "object; the terms of a real torpedo (`Yrdot` to `xB`, signed derivatives in Prestero's "
-                       "convention) are optional and 0 when absent; `name` and `description` (strings) are optional.",
-                       VehicleParams{});
-  out += io::FieldDocs("Current (`current`)", "All fields optional.", CurrentParams{});
-  out += io::FieldDocs("Trajectory (`trajectory`)", "All fields optional.", TrajectoryParams::Paper());
-  out += io::FieldDocs("Initial state (`initial_state`)", "All fields optional.", InitialState{});
-  out += io::FieldDocs("Run settings (`sim`)", "`duration` is required.", SimConfig{});
-  out += io::FieldDocs("Actuators (`actuators`)",
-                       "Optional; off unless `enabled`. Defaults are REMUS 100 values (configs/vehicles/README.md).",
-                       ActuatorParams{});
-  out += io::FieldDocs("Sensors (`sensors`)", "Optional; off unless `enabled`.", SensorParams{});
+  std::set<std::string> documented;  // a nested table shared by scenarios and suites appears once
   out += io::FieldDocs(
-      "Metric windows (`metrics`)", "All fields optional. Windows must lie inside the run.", MetricsConfig{});
+      "Scenarios (`auvtune run SCENARIO`, `configs/scenarios/*.json`)",
+      "`name` and `sim` are required; every other part is optional. A vehicle is an inline object or the path of a "
+      "vehicle file, relative to the file that names it (`\"../vehicles/paper.json\"`); paths inside an embedded "
+      "file resolve inside the embedded copy of `configs/`. A vehicle file holds every field of the vehicle table: "
+      "the paper's (`m11` to `pitch_munk`) are required, the terms of a real torpedo (`Yrdot` to `xB`, signed "
+      "derivatives in Prestero's convention) optional and 0 when absent; `name` and `description` are optional. "
+      "`trajectory.segments` replaces the paper's segment list; each segment's curvature and vertical rate move "
+      "from the previous segment's over its `blend` seconds with the smootherstep, so the reference is C2. "
+      "Actuators default to REMUS 100 values (configs/vehicles/README.md).",
+      ScenarioFile{},
+      &documented);
+  out += io::FieldDocs("Comparison suites (`auvtune compare SUITE`, `configs/suites/*.json`)",
+                       "Every controller entry runs on every table's scenario. `paper`, `improvements` and `claims` "
+                       "name entries by label; a label names a controller entry of this suite. An entry's "
+                       "`nominal_model` replaces the scenario's for that entry only, so one suite can run the DCARC "
+                       "on the 1.2x model and on a fitted vehicle file side by side (`suites/identification.json`).",
+                       SuiteFile{},
+                       &documented);
   for (const ControllerType& t : ControllerTypes()) {
     std::unique_ptr<Gains> g = t.default_gains();
     out += io::FieldDocsOf(t.display_name + " gains (`controller`: `" + t.name + "`)",

@@ -173,8 +173,48 @@ void ObjectReader::Nested(const FieldInfo& f, const char*, const std::function<v
   const JsonView v = Get(f);
   if (!v.exists()) return;
   ObjectReader inner(v, where_.At(f.name));
+  inner.files_ = files_;
   visit(inner);
   inner.Finish();
+}
+
+void ObjectReader::NestedOrFile(const FieldInfo& f,
+                                const char*,
+                                const char* what,
+                                const std::function<void(FieldVisitor&)>& visit,
+                                bool all_required,
+                                const std::function<void()>& validate) {
+  const JsonView v = Get(f);
+  if (!v.exists()) return;
+  const Location at = where_.At(f.name);
+  // the object's own rules, located where it was read (its file, or this path)
+  const auto check = [&validate](const Location& where) {
+    if (!validate) return;
+    try {
+      validate();
+    } catch (const ConfigError& e) {
+      throw e.Within(where.file, where.path);
+    }
+  };
+  if (v.is_string() && files_) {
+    const FileResolver::File file = files_->Open(v.string(), at);
+    ObjectReader inner(file.doc.view(), file.root, all_required);
+    inner.files_ = file.files.get();
+    visit(inner);
+    inner.Finish();
+    check(file.root);
+    return;
+  }
+  if (!v.is_object()) {
+    throw at.Error(v.Shown(),
+                   std::string("must be a ") + what + " object" +
+                       (files_ ? std::string(" or the path of a ") + what + " file" : std::string()));
+  }
+  ObjectReader inner(v, at, all_required);
+  inner.files_ = files_;
+  visit(inner);
+  inner.Finish();
+  check(at);
 }
 
 void ObjectReader::List(const FieldInfo& f, const char* title, const ListAccess& list) {
@@ -184,6 +224,7 @@ void ObjectReader::List(const FieldInfo& f, const char* title, const ListAccess&
   if (v.is_object() && list.single_allowed) {
     list.resize(1);
     ObjectReader inner(v, where_.At(f.name));
+    inner.files_ = files_;
     list.visit(0, inner);
     inner.Finish();
     return;
@@ -199,6 +240,7 @@ void ObjectReader::List(const FieldInfo& f, const char* title, const ListAccess&
   list.resize(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
     ObjectReader inner(v[i], where_.At(f.name).At(i));
+    inner.files_ = files_;
     list.visit(i, inner);
     inner.Finish();
   }
@@ -211,6 +253,7 @@ void ObjectReader::Map(const FieldInfo& f, const char* title, const MapAccess& m
     throw Error(f.name, v.Shown(), std::string("must be an object of names to ") + title + " objects");
   for (const auto& [key, value] : v.members()) {
     ObjectReader inner(value, where_.At(f.name).At(key));
+    inner.files_ = files_;
     map.visit(key, inner);
     inner.Finish();
   }
@@ -322,6 +365,18 @@ class DocWriter final : public FieldVisitor {
     Row(f, std::string("object: ") + title, "see below");
     Table(title, visit);
   }
+  void NestedOrFile(const FieldInfo& f,
+                    const char* title,
+                    const char* what,
+                    const std::function<void(FieldVisitor&)>& visit,
+                    bool all_required,
+                    const std::function<void()>&) override {
+    Row(f,
+        std::string("object: ") + title + (all_required ? " (every field)" : "") + ", or the path of a " + what +
+            " file (relative to this file)",
+        "see below");
+    Table(title, visit);
+  }
   void List(const FieldInfo& f, const char* title, const ListAccess& list) override {
     Row(f, std::string("array of ") + title + " objects" + (list.single_allowed ? " (or one object)" : ""), "[]");
     list.resize(1);
@@ -346,7 +401,13 @@ class DocWriter final : public FieldVisitor {
   void Row(const FieldInfo& f, const std::string& rule, const std::string& def) {
     const bool required = f.presence == Presence::kRequired;
     *rows_ += "| `" + std::string(f.name) + "` | " + f.unit + " | " + (required ? "**required**; " : "") + rule +
-              " | " + (required ? "-" : def) + " | " + f.doc + " |\n";
+              " | " + (required ? "-" : def) + " | " + Cell(f.doc) + " |\n";
+  }
+  // a table cell: a '|' of the text (a doc listing choices, "a | b") must not end the cell
+  static std::string Cell(const std::string& text) {
+    std::string out;
+    for (const char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    return out;
   }
   void Table(const std::string& title, const std::function<void(FieldVisitor&)>& visit) {
     for (const auto& n : *nested_) {
@@ -376,13 +437,21 @@ void WriteFields(const std::function<void(FieldVisitor&)>& visit, JsonRef out) {
 
 std::string FieldDocsOf(const std::string& title,
                         const std::string& intro,
-                        const std::function<void(FieldVisitor&)>& visit) {
+                        const std::function<void(FieldVisitor&)>& visit,
+                        std::set<std::string>* documented) {
   std::string rows;
   std::vector<std::pair<std::string, std::string>> nested;
+  if (documented) {
+    for (const std::string& t : *documented) nested.emplace_back(t, "");  // known: not documented again
+  }
+  const std::size_t known = nested.size();
   DocWriter d(&rows, &nested);
   visit(d);
   std::string out = "### " + title + "\n\n" + intro + "\n\n" + kTableHead + rows + "\n";
-  for (const auto& [name, nested_rows] : nested) out += "#### " + name + "\n\n" + kTableHead + nested_rows + "\n";
+  for (std::size_t i = known; i < nested.size(); ++i) {
+    out += "#### " + nested[i].first + "\n\n" + kTableHead + nested[i].second + "\n";
+    if (documented) documented->insert(nested[i].first);
+  }
   return out;
 }
 

@@ -80,7 +80,8 @@ TEST(StatisticsTest, ProportionIntervalCoversTheTrueRate) {
 TEST(StatisticsTest, PairedStatisticsOnConstructedCases) {
   BootstrapOptions o;
   o.resamples = 200;
-  // a beats b by exactly 1 everywhere: win rate 1 and a difference of -1, both with zero width
+  // a beats b by exactly 1 everywhere: win rate 1, whose Wilson interval is not [1, 1] (30 pairs
+  // cannot show a rate of exactly 1), and a difference of -1 with zero width
   std::vector<double> a, b;
   for (int i = 0; i < 30; ++i) {
     b.push_back(2.0 + i);
@@ -89,7 +90,8 @@ TEST(StatisticsTest, PairedStatisticsOnConstructedCases) {
   PairedSummary s = SummarizePaired(a, b, o);
   EXPECT_EQ(s.n, 30);
   EXPECT_DOUBLE_EQ(s.win_rate.value, 1.0);
-  EXPECT_DOUBLE_EQ(s.win_rate.lo, 1.0);
+  EXPECT_DOUBLE_EQ(s.win_rate.hi, 1.0);
+  EXPECT_NEAR(s.win_rate.lo, 30.0 / (30.0 + 1.959964 * 1.959964), 1e-6);  // n / (n + z^2)
   EXPECT_DOUBLE_EQ(s.median_difference.value, -1.0);
   EXPECT_DOUBLE_EQ(s.median_difference.hi, -1.0);
   // ties count one half; pairs with a missing value are left out
@@ -109,8 +111,9 @@ namespace {
 double BinomialCdf(long k, long n, double p) {
   double sum = 0.0;
   for (long i = 0; i <= k; ++i) {
-    sum += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) + i * std::log(p) +
-                    (n - i) * std::log1p(-p));
+    const double nd = static_cast<double>(n), id = static_cast<double>(i);
+    sum += std::exp(std::lgamma(nd + 1.0) - std::lgamma(id + 1.0) - std::lgamma(nd - id + 1.0) + id * std::log(p) +
+                    (nd - id) * std::log1p(-p));
   }
   return sum;
 }

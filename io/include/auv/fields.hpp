@@ -18,6 +18,8 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace auv {
@@ -171,6 +173,22 @@ class FieldVisitor {
   void Object(const char* name, S* s, const char* title, const char* doc, Presence p = Presence::kOptional) {
     Nested({name, "-", doc, p}, title, [s](FieldVisitor& v) { s->VisitFields(v); });
   }
+  /// A nested object given inline or as the path of a file that holds it (relative to the file that
+  /// names it, resolved by the reader's io::FileResolver); `what` names it in messages ("vehicle":
+  /// "must be a vehicle object or the path of a vehicle file"); `all_required`: every field of the
+  /// object must be given (but kExtension ones). Writers and checkers see the object itself.
+  template <class S>
+  void ObjectOrFile(const char* name,
+                    S* s,
+                    const char* title,
+                    const char* what,
+                    const char* doc,
+                    Presence p = Presence::kOptional,
+                    bool all_required = false) {
+    std::function<void()> validate;  // S::Validate(), when S has one: a reader runs it where the object was read
+    if constexpr (HasValidate<S>::value) validate = [s] { s->Validate(); };
+    NestedOrFile({name, "-", doc, p}, title, what, [s](FieldVisitor& v) { s->VisitFields(v); }, all_required, validate);
+  }
   /// A list of nested objects; `max_size` elements at most (0: no limit). A reader refuses a longer
   /// list before it converts any element, so a file with a million of them is refused at once.
   template <class S>
@@ -218,6 +236,27 @@ class FieldVisitor {
   virtual void Enumeration(const FieldInfo& f, int* index, const char* const* names, int n) = 0;
   virtual void Nested(const FieldInfo& f, const char* title, const std::function<void(FieldVisitor&)>& visit) = 0;
   virtual void List(const FieldInfo& f, const char* title, const ListAccess& list) = 0;
+  /// An ObjectOrFile field; by default the object itself, as Nested (readers that resolve file
+  /// references, and the documentation, override it).
+  virtual void NestedOrFile(const FieldInfo& f,
+                            const char* title,
+                            const char* what,
+                            const std::function<void(FieldVisitor&)>& visit,
+                            bool all_required,
+                            const std::function<void()>& validate) {
+    (void)what;
+    (void)all_required;
+    (void)validate;
+    Nested(f, title, visit);
+  }
+
+ private:
+  template <class S, class = void>
+  struct HasValidate : std::false_type {};
+  template <class S>
+  struct HasValidate<S, std::void_t<decltype(std::declval<const S&>().Validate())>> : std::true_type {};
+
+ protected:
   virtual void Map(const FieldInfo& f, const char* title, const MapAccess& map) = 0;
 };
 

@@ -6,6 +6,7 @@
 /// outside its rule throws ConfigError naming the file, the JSON path, the value and the rule.
 
 #include <functional>
+#include <memory>
 #include <set>
 #include <string>
 #include <type_traits>
@@ -29,6 +30,20 @@ struct Location {
   ConfigError Error(const std::string& value, const std::string& rule) const;
 };
 
+/// Opens the files that ObjectOrFile fields name: relative to the file being read, on disk or in
+/// the embedded configs (core's config reader implements it).
+class FileResolver {
+ public:
+  virtual ~FileResolver() = default;
+  struct File {
+    Json doc;                                   // the file's document
+    Location root;                              // where it is read from (for messages)
+    std::shared_ptr<const FileResolver> files;  // the resolver of the references inside it
+  };
+  /// The file `ref` names at `at`; throws ConfigError located at `at` when it cannot be read.
+  virtual File Open(const std::string& ref, const Location& at) const = 0;
+};
+
 /// Reads one JSON object through a field table (the struct's VisitFields), or field by field
 /// (Take, TakeString) where a field needs more than a table can say. Every member of the object
 /// must be read: Finish() throws on the first unknown one, naming the known fields.
@@ -47,6 +62,9 @@ class ObjectReader final : public FieldVisitor {
   JsonView object() const { return obj_; }
   /// Throws on the first member that was not read.
   void Finish() const;
+  /// Resolves the file references of ObjectOrFile fields (here and in nested objects); without
+  /// one, such a field must be given inline.
+  void SetFiles(const FileResolver* files) { files_ = files; }
 
  protected:
   void Number(const FieldInfo& f, double* x, const Rule& r) override;
@@ -61,6 +79,12 @@ class ObjectReader final : public FieldVisitor {
   void Nested(const FieldInfo& f, const char* title, const std::function<void(FieldVisitor&)>& visit) override;
   void List(const FieldInfo& f, const char* title, const ListAccess& list) override;
   void Map(const FieldInfo& f, const char* title, const MapAccess& map) override;
+  void NestedOrFile(const FieldInfo& f,
+                    const char* title,
+                    const char* what,
+                    const std::function<void(FieldVisitor&)>& visit,
+                    bool all_required,
+                    const std::function<void()>& validate) override;
 
  private:
   JsonView Get(const FieldInfo& f);
@@ -69,6 +93,7 @@ class ObjectReader final : public FieldVisitor {
   JsonView obj_;
   Location where_;
   bool all_required_;
+  const FileResolver* files_{nullptr};
   std::set<std::string> known_;
 };
 
@@ -107,12 +132,19 @@ Json ToJson(S s) {
 
 /// Markdown documentation of a field table: "### TITLE", `intro`, one row per field (unit, rule,
 /// default, meaning), then the tables of the nested object types it uses.
+/// `documented`: the titles of nested tables documented before (in the same page), not repeated;
+/// this call's nested titles are added to it.
 std::string FieldDocsOf(const std::string& title,
                         const std::string& intro,
-                        const std::function<void(FieldVisitor&)>& visit);
+                        const std::function<void(FieldVisitor&)>& visit,
+                        std::set<std::string>* documented = nullptr);
 template <class S>
-std::string FieldDocs(const std::string& title, const std::string& intro, S s) {
-  return FieldDocsOf(title, intro, [&s](FieldVisitor& v) { s.VisitFields(v); });
+std::string FieldDocs(const std::string& title,
+                      const std::string& intro,
+                      S s,
+                      std::set<std::string>* documented = nullptr) {
+  return FieldDocsOf(
+      title, intro, [&s](FieldVisitor& v) { s.VisitFields(v); }, documented);
 }
 
 }  // namespace auv::io
