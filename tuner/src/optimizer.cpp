@@ -3,6 +3,7 @@
 #include <nlopt.h>
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -535,26 +536,20 @@ void SearchOptions::Validate() const {
 }
 
 OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions& o, const SearchHooks& hooks) {
+  // the options once, at the door (as Ceres's Solve checks IsValid); then the problem's own shape
+  o.Validate();
   const int n = problem.dimension;
   if (n < 1) throw std::invalid_argument("the search needs at least one parameter");
   if (static_cast<int>(problem.start.size()) != n) throw std::invalid_argument("start has the wrong dimension");
-  const AlgorithmInfo* global = o.global.empty() ? nullptr : Find(o.global);
-  const AlgorithmInfo* local = o.local.empty() ? nullptr : Find(o.local);
-  if (!o.global.empty() && !(global && global->global))
-    throw std::invalid_argument("unknown global algorithm " + o.global);
-  if (!o.local.empty() && !(local && !local->global)) throw std::invalid_argument("unknown local algorithm " + o.local);
-  if (!global && !local) throw std::invalid_argument("no algorithm: give a global or a local one");
-  if (o.starts < 1 || o.max_evaluations < 1) throw std::invalid_argument("starts and max_evaluations must be >= 1");
-
-  if (o.start_points != "random" && o.start_points != "lds") {
-    throw std::invalid_argument("start_points must be \"random\" or \"lds\"");
-  }
-  if (o.polish_from < 1) throw std::invalid_argument("polish_from must be >= 1");
   if (const std::vector<int>& g = problem.constraint_groups; !g.empty()) {
     bool ordered = static_cast<int>(g.size()) == problem.constraint_count && g.front() == 0;
     for (std::size_t k = 1; k < g.size() && ordered; ++k) ordered = g[k] == g[k - 1] || g[k] == g[k - 1] + 1;
     if (!ordered) throw std::invalid_argument("constraint_groups must number every constraint 0, 1, ... in order");
   }
+  // valid options name known algorithms of the right kind, at least one of them
+  const AlgorithmInfo* global = o.global.empty() ? nullptr : Find(o.global);
+  const AlgorithmInfo* local = o.local.empty() ? nullptr : Find(o.local);
+  assert((global || local) && (!global || global->global) && (!local || !local->global));
 
   Search search(problem, o, hooks);
   // the starts: global phases, or local ones without a global algorithm (multi-start local

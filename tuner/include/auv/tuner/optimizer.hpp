@@ -256,7 +256,8 @@ bool SupportsConstraints(const std::string& name);
 std::string GlobalAlgorithmNames();
 std::string LocalAlgorithmNames();
 
-/// Runs the search. Throws std::invalid_argument on bad options; never throws for a bad point
+/// Runs the search. Calls `options.Validate()` first (ConfigError, an std::invalid_argument, for bad
+/// options) and throws std::invalid_argument for a malformed problem; never throws for a bad point
 /// (the problem must return finite values).
 OptimizeResult Optimize(const OptimizationProblem& problem, const SearchOptions& options, const SearchHooks& hooks);
 
