@@ -46,13 +46,13 @@ std::vector<Waypoint> Survey::Expand() const {
   return w;
 }
 
-void WaypointPath::AddPiece(double len, double k0, double k1) {
+void WaypointPath::AddPiece(double len, double k0, double k1, std::vector<Piece>* pieces) {
   Piece pc{0.0, len, k0, k1, 0.0, Eigen::Vector2d::Zero(), 0.0, {}};
-  if (!pieces_.empty()) {
-    const Piece& last = pieces_.back();
+  if (!pieces->empty()) {
+    const Piece& last = pieces->back();
     pc.s0 = last.s0 + last.len;
     double kappa;
-    Geometry(pc.s0, &pc.p0, &pc.psi0, &kappa);
+    GeometryOf(*pieces, pc.s0, &pc.p0, &pc.psi0, &kappa);
   }
   if (k0 != k1) {
     // positions every step by Simpson's rule on (cos psi, sin psi), psi being closed form
@@ -71,83 +71,116 @@ void WaypointPath::AddPiece(double len, double k0, double k1) {
       pc.nodes.push_back(pc.nodes.back() + pc.step / 6.0 * d);
     }
   }
-  pieces_.push_back(std::move(pc));
+  pieces->push_back(std::move(pc));
 }
 
 WaypointPath::WaypointPath(const std::vector<Waypoint>& wps,
                            double default_speed,
                            const WaypointOptions& o,
                            std::size_t listed) {
-  auto fail = [](const std::string& path, const std::string& value, const std::string& rule) {
-    return ConfigError("", path, value, rule, "trajectory");
-  };
-  // the JSON path of waypoint i's field: listed waypoints, then the survey's (named by their place)
-  auto at = [listed](std::size_t i, const char* field) {
-    if (i < listed) return "/waypoints/" + std::to_string(i) + "/" + field;
-    return "/survey (its waypoint " + std::to_string(i - listed) + ", line " + std::to_string((i - listed) / 2 + 1) +
-           ")";
-  };
-  const std::string where = listed > 0 ? "/waypoints" : "/survey";
+  try {
+    CheckWaypoints(wps, o);
+    const LegPlan legs = Legs(wps, default_speed);
+    const FilletPlan fillets = Fillets(legs, o);
+    Horizontal horizontal = HorizontalGeometry(wps, legs, fillets, o);
+    pieces_ = std::move(horizontal.pieces);
+    length_ = horizontal.length;
+    Vertical vertical = Grades(wps, legs, fillets, horizontal.s_mid, o);
+    grades_ = std::move(vertical.grades);
+    timings_ = TimeLaw(legs, vertical, horizontal.s_mid, length_, o);
+    end_time_ = TimeAt(length_);
+    legs_ = LegTimes(legs, horizontal.s_mid, vertical.window, o);
+  } catch (const Violation& v) {
+    // the JSON path: the list, a field of the trajectory, or waypoint i's field: listed waypoints,
+    // then the survey's (named by their place)
+    std::string path;
+    if (v.waypoint == Violation::kNoWaypoint) {
+      path = *v.field ? std::string("/") + v.field : listed > 0 ? "/waypoints" : "/survey";
+    } else if (v.waypoint < listed) {
+      path = "/waypoints/" + std::to_string(v.waypoint) + "/" + v.field;
+    } else {
+      path = "/survey (its waypoint " + std::to_string(v.waypoint - listed) + ", line " +
+             std::to_string((v.waypoint - listed) / 2 + 1) + ")";
+    }
+    throw ConfigError("", path, v.value, v.rule, "trajectory");
+  }
+}
+
+void WaypointPath::CheckWaypoints(const std::vector<Waypoint>& wps, const WaypointOptions& o) {
+  constexpr std::size_t kList = Violation::kNoWaypoint;
   const std::size_t n = wps.size();
   if (n < 2) {
-    throw fail(where, std::to_string(n) + " waypoint" + (n == 1 ? "" : "s"), "a mission needs at least two waypoints");
+    throw Violation{
+        kList, "", std::to_string(n) + " waypoint" + (n == 1 ? "" : "s"), "a mission needs at least two waypoints"};
   }
   if (n > kMaxMissionWaypoints) {
-    throw fail(where,
-               std::to_string(n) + " waypoints",
-               "a mission has at most " + std::to_string(kMaxMissionWaypoints) + " waypoints");
+    throw Violation{kList,
+                    "",
+                    std::to_string(n) + " waypoints",
+                    "a mission has at most " + std::to_string(kMaxMissionWaypoints) + " waypoints"};
   }
   if (o.end == MissionEnd::kContinue) {
-    throw fail("/end", "\"continue\"", "a waypoint mission must say how it ends: hold | loiter | stop");
+    throw Violation{kList, "end", "\"continue\"", "a waypoint mission must say how it ends: hold | loiter | stop"};
   }
   if (!wps[0].leg.empty() || !std::isnan(wps[0].speed)) {
-    throw fail(at(0, wps[0].leg.empty() ? "speed" : "leg"),
-               wps[0].leg.empty() ? FormatNumber(wps[0].speed) : "\"" + wps[0].leg + "\"",
-               "the first waypoint starts the mission: speed and leg belong to the legs ending at later waypoints");
+    throw Violation{
+        0,
+        wps[0].leg.empty() ? "speed" : "leg",
+        wps[0].leg.empty() ? FormatNumber(wps[0].speed) : "\"" + wps[0].leg + "\"",
+        "the first waypoint starts the mission: speed and leg belong to the legs ending at later waypoints"};
   }
+}
 
-  // legs: horizontal length, heading, speed, name
-  const std::size_t m = n - 1;
-  std::vector<double> len(m), psi(m), speed(m);
-  std::vector<std::string> names(m);
+// legs: horizontal length, heading, speed, name
+WaypointPath::LegPlan WaypointPath::Legs(const std::vector<Waypoint>& wps, double default_speed) {
+  const std::size_t m = wps.size() - 1;
+  LegPlan l{std::vector<double>(m), std::vector<double>(m), std::vector<double>(m), std::vector<std::string>(m)};
   for (std::size_t k = 0; k < m; ++k) {
     const Eigen::Vector3d d = wps[k + 1].at - wps[k].at;
-    len[k] = std::hypot(d.x(), d.y());
-    if (!(len[k] > 1e-6)) {
-      throw fail(at(k + 1, "at"),
-                 "[" + FormatNumber(wps[k + 1].at.x()) + ", " + FormatNumber(wps[k + 1].at.y()) + ", " +
-                     FormatNumber(wps[k + 1].at.z()) + "]",
-                 "repeats waypoint " + std::to_string(k) +
-                     " in north and east: consecutive waypoints must differ horizontally (a leg needs a heading)");
+    l.len[k] = std::hypot(d.x(), d.y());
+    if (!(l.len[k] > 1e-6)) {
+      throw Violation{k + 1,
+                      "at",
+                      "[" + FormatNumber(wps[k + 1].at.x()) + ", " + FormatNumber(wps[k + 1].at.y()) + ", " +
+                          FormatNumber(wps[k + 1].at.z()) + "]",
+                      "repeats waypoint " + std::to_string(k) +
+                          " in north and east: consecutive waypoints must differ horizontally (a leg needs a heading)"};
     }
-    psi[k] = std::atan2(d.y(), d.x());
-    speed[k] = std::isnan(wps[k + 1].speed) ? default_speed : wps[k + 1].speed;
-    names[k] = wps[k + 1].leg.empty() ? "leg" + std::to_string(k + 1) : wps[k + 1].leg;
-    if (names[k] == "end") {
-      throw fail(at(k + 1, "leg"), "\"end\"", "\"end\" names the part after the last waypoint");
-    }
+    l.psi[k] = std::atan2(d.y(), d.x());
+    l.speed[k] = std::isnan(wps[k + 1].speed) ? default_speed : wps[k + 1].speed;
+    l.names[k] = wps[k + 1].leg.empty() ? "leg" + std::to_string(k + 1) : wps[k + 1].leg;
+    if (l.names[k] == "end") throw Violation{k + 1, "leg", "\"end\"", "\"end\" names the part after the last waypoint"};
     for (std::size_t j = 0; j < k; ++j) {
-      if (names[j] == names[k]) {
-        throw fail(at(k + 1, "leg"),
-                   "\"" + names[k] + "\"",
-                   "leg names must be unique: the leg ending at waypoint " + std::to_string(j + 1) + " has it");
+      if (l.names[j] == l.names[k]) {
+        throw Violation{k + 1,
+                        "leg",
+                        "\"" + l.names[k] + "\"",
+                        "leg names must be unique: the leg ending at waypoint " + std::to_string(j + 1) + " has it"};
       }
     }
   }
-  if (psi.size() > 1) {
-    // headings unwrapped along the path, so that fillets turn the short way
-    for (std::size_t k = 1; k < m; ++k) psi[k] = psi[k - 1] + std::remainder(psi[k] - psi[k - 1], 2.0 * M_PI);
-  }
+  // headings unwrapped along the path, so that fillets turn the short way
+  for (std::size_t k = 1; k < m; ++k) l.psi[k] = l.psi[k - 1] + std::remainder(l.psi[k] - l.psi[k - 1], 2.0 * M_PI);
+  return l;
+}
 
-  // fillets at the interior waypoints: peak curvature, arc length, tangent distance, length
+// fillets at the interior waypoints: peak curvature, arc length, tangent distance, length; each
+// leg must hold the tangent distances of both its ends
+WaypointPath::FilletPlan WaypointPath::Fillets(const LegPlan& legs, const WaypointOptions& o) {
+  const std::size_t m = legs.len.size(), n = m + 1;
+  const std::vector<double>& psi = legs.psi;
   const double R = o.turn_radius, Lt = o.transition();
-  std::vector<double> kpeak(n, 0.0), arc(n, 0.0), tangent(n, 0.0), fillet(n, 0.0);
+  FilletPlan f{std::vector<double>(n, 0.0),
+               std::vector<double>(n, 0.0),
+               std::vector<double>(n, 0.0),
+               std::vector<double>(n, 0.0)};
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const double dpsi = psi[i] - psi[i - 1];
     if (std::abs(dpsi) > M_PI - 1e-6) {
-      throw fail(at(i, "at"),
-                 FormatNumber(std::abs(dpsi) * 180.0 / M_PI) + " deg turn",
-                 "the path reverses at this waypoint: no fillet can join the legs (add a waypoint to one side)");
+      throw Violation{i,
+                      "at",
+                      FormatNumber(std::abs(dpsi) * 180.0 / M_PI) + " deg turn",
+                      "the path reverses at this waypoint: no fillet can join the legs (add a waypoint to one side)"};
     }
     if (std::abs(dpsi) < 1e-12) continue;
     const double sign = dpsi > 0 ? 1.0 : -1.0;
@@ -157,169 +190,211 @@ WaypointPath::WaypointPath(const std::vector<Waypoint>& wps,
     } else {
       kp = std::abs(dpsi) / Lt;  // a small turn peaks below 1/R
     }
-    kpeak[i] = sign * kp;
-    arc[i] = la;
-    fillet[i] = 2.0 * Lt + la;
+    f.kpeak[i] = sign * kp;
+    f.arc[i] = la;
+    f.length[i] = 2.0 * Lt + la;
     // the fillet from the origin at heading 0 ends at D = d (e_in + e_out), being symmetric
-    WaypointPath local;
-    local.AddPiece(0.0, 0.0, 0.0);
-    local.AddPiece(Lt, 0.0, kpeak[i]);
-    if (la > 0.0) local.AddPiece(la, kpeak[i], kpeak[i]);
-    local.AddPiece(Lt, kpeak[i], 0.0);
+    std::vector<Piece> local;
+    AddPiece(0.0, 0.0, 0.0, &local);
+    AddPiece(Lt, 0.0, f.kpeak[i], &local);
+    if (la > 0.0) AddPiece(la, f.kpeak[i], f.kpeak[i], &local);
+    AddPiece(Lt, f.kpeak[i], 0.0, &local);
     Eigen::Vector2d D;
     double end_psi, kappa;
-    local.Geometry(fillet[i], &D, &end_psi, &kappa);
+    GeometryOf(local, f.length[i], &D, &end_psi, &kappa);
     const Eigen::Vector2d sum(1.0 + std::cos(dpsi), std::sin(dpsi));
-    tangent[i] = D.dot(sum) / sum.squaredNorm();
+    f.tangent[i] = D.dot(sum) / sum.squaredNorm();
   }
   for (std::size_t k = 0; k < m; ++k) {
-    if (tangent[k] + tangent[k + 1] > len[k] + 1e-9) {
-      throw fail(at(k + 1, "at"),
-                 FormatNumber(len[k]) + " m from waypoint " + std::to_string(k),
-                 "turn_radius " + FormatNumber(R) + " m does not fit: the fillets at waypoints " + std::to_string(k) +
-                     " and " + std::to_string(k + 1) + " need " + FormatNumber(tangent[k] + tangent[k + 1]) +
-                     " m of this leg (lower turn_radius or turn_transition, or move the waypoint)");
+    if (f.tangent[k] + f.tangent[k + 1] > legs.len[k] + 1e-9) {
+      throw Violation{k + 1,
+                      "at",
+                      FormatNumber(legs.len[k]) + " m from waypoint " + std::to_string(k),
+                      "turn_radius " + FormatNumber(R) + " m does not fit: the fillets at waypoints " +
+                          std::to_string(k) + " and " + std::to_string(k + 1) + " need " +
+                          FormatNumber(f.tangent[k] + f.tangent[k + 1]) +
+                          " m of this leg (lower turn_radius or turn_transition, or move the waypoint)"};
     }
   }
+  return f;
+}
 
-  // horizontal geometry: each leg's line re-anchored at its exact tangent point, then the fillet
-  std::vector<double> s_mid(n, 0.0);  // arc length at each waypoint (a fillet's midpoint)
+// horizontal geometry: each leg's line re-anchored at its exact tangent point, then the fillet;
+// after the end a line (hold, stop) or a turn into a circle (loiter)
+WaypointPath::Horizontal WaypointPath::HorizontalGeometry(const std::vector<Waypoint>& wps,
+                                                          const LegPlan& legs,
+                                                          const FilletPlan& fillets,
+                                                          const WaypointOptions& o) {
+  const std::size_t m = legs.len.size(), n = m + 1;
+  const double R = o.turn_radius, Lt = o.transition();
+  const std::vector<double>& tangent = fillets.tangent;
+  Horizontal h{{}, std::vector<double>(n, 0.0), 0.0};
+  std::vector<Piece>& pieces = h.pieces;
   for (std::size_t k = 0; k < m; ++k) {
-    const Eigen::Vector2d e(std::cos(psi[k]), std::sin(psi[k]));
-    Piece line{pieces_.empty() ? 0.0 : pieces_.back().s0 + pieces_.back().len,
-               len[k] - tangent[k] - tangent[k + 1],
+    const Eigen::Vector2d e(std::cos(legs.psi[k]), std::sin(legs.psi[k]));
+    Piece line{pieces.empty() ? 0.0 : pieces.back().s0 + pieces.back().len,
+               legs.len[k] - tangent[k] - tangent[k + 1],
                0.0,
                0.0,
-               psi[k],
+               legs.psi[k],
                wps[k].at.head<2>() + tangent[k] * e,
                0.0,
                {}};
-    pieces_.push_back(line);
+    pieces.push_back(line);
     const std::size_t i = k + 1;
     const double s_end = line.s0 + line.len;
-    if (i + 1 < n && fillet[i] > 0.0) {
-      AddPiece(Lt, 0.0, kpeak[i]);
-      if (arc[i] > 0.0) AddPiece(arc[i], kpeak[i], kpeak[i]);
-      AddPiece(Lt, kpeak[i], 0.0);
+    if (i + 1 < n && fillets.length[i] > 0.0) {
+      AddPiece(Lt, 0.0, fillets.kpeak[i], &pieces);
+      if (fillets.arc[i] > 0.0) AddPiece(fillets.arc[i], fillets.kpeak[i], fillets.kpeak[i], &pieces);
+      AddPiece(Lt, fillets.kpeak[i], 0.0, &pieces);
     }
-    s_mid[i] = s_end + 0.5 * fillet[i];
+    h.s_mid[i] = s_end + 0.5 * fillets.length[i];
   }
-  length_ = s_mid[n - 1];
-  // after the end: a line (hold, stop) or a turn into a circle (loiter)
-  const Eigen::Vector2d e_last(std::cos(psi[m - 1]), std::sin(psi[m - 1]));
-  pieces_.push_back(Piece{length_, 0.0, 0.0, 0.0, psi[m - 1], wps[n - 1].at.head<2>(), 0.0, {}});
+  h.length = h.s_mid[n - 1];
+  pieces.push_back(Piece{h.length, 0.0, 0.0, 0.0, legs.psi[m - 1], wps[n - 1].at.head<2>(), 0.0, {}});
   if (o.end == MissionEnd::kLoiter) {
     const double k_loiter = (o.loiter_direction == WaypointOptions::Direction::kRight ? 1.0 : -1.0) / R;
-    AddPiece(Lt, 0.0, k_loiter);
-    AddPiece(kInf, k_loiter, k_loiter);
+    AddPiece(Lt, 0.0, k_loiter, &pieces);
+    AddPiece(kInf, k_loiter, k_loiter, &pieces);
   } else {
-    pieces_.back().len = kInf;
+    pieces.back().len = kInf;
   }
+  return h;
+}
 
-  // grades, checked against the path angle; joint windows and their fit
-  std::vector<double> g(m);
+// grades, checked against the path angle; joint windows and their fit; the grade pieces
+WaypointPath::Vertical WaypointPath::Grades(const std::vector<Waypoint>& wps,
+                                            const LegPlan& legs,
+                                            const FilletPlan& fillets,
+                                            const std::vector<double>& s_mid,
+                                            const WaypointOptions& o) {
+  const std::size_t m = legs.len.size(), n = m + 1;
+  Vertical vt{std::vector<double>(m), std::vector<double>(n, 0.0), {}};
+  std::vector<double>& g = vt.g;
+  std::vector<double>& window = vt.window;
   for (std::size_t k = 0; k < m; ++k) {
     g[k] = (wps[k + 1].at.z() - wps[k].at.z()) / (s_mid[k + 1] - s_mid[k]);
     const double gamma = std::atan(std::abs(g[k])) * 180.0 / M_PI;
     if (gamma > o.max_path_angle_deg) {
-      throw fail(at(k + 1, "at"),
-                 FormatNumber(gamma) + " deg path angle",
-                 "leg " + names[k] + " climbs or dives steeper than max_path_angle_deg = " +
-                     FormatNumber(o.max_path_angle_deg) + " (move the waypoint further or add one)");
+      throw Violation{k + 1,
+                      "at",
+                      FormatNumber(gamma) + " deg path angle",
+                      "leg " + legs.names[k] + " climbs or dives steeper than max_path_angle_deg = " +
+                          FormatNumber(o.max_path_angle_deg) + " (move the waypoint further or add one)"};
     }
   }
-  std::vector<double> window(n, 0.0);
-  for (std::size_t i = 1; i + 1 < n; ++i) window[i] = std::max(fillet[i], o.depth_transition);
+  for (std::size_t i = 1; i + 1 < n; ++i) window[i] = std::max(fillets.length[i], o.depth_transition);
   if (g[m - 1] != 0.0) window[n - 1] = o.depth_transition;  // the end levels off at the last depth
   for (std::size_t k = 0; k < m; ++k) {
     const double need = 0.5 * (window[k] + window[k + 1]);
     if (need > s_mid[k + 1] - s_mid[k] + 1e-9) {
-      throw fail(at(k + 1, "at"),
-                 FormatNumber(s_mid[k + 1] - s_mid[k]) + " m leg",
-                 "the joint windows at waypoints " + std::to_string(k) + " and " + std::to_string(k + 1) + " need " +
-                     FormatNumber(need) + " m of leg " + names[k] +
-                     " (the fillets, or depth_transition where longer): lower them or move the waypoint");
+      throw Violation{k + 1,
+                      "at",
+                      FormatNumber(s_mid[k + 1] - s_mid[k]) + " m leg",
+                      "the joint windows at waypoints " + std::to_string(k) + " and " + std::to_string(k + 1) +
+                          " need " + FormatNumber(need) + " m of leg " + legs.names[k] +
+                          " (the fillets, or depth_transition where longer): lower them or move the waypoint"};
     }
   }
-  {
-    double s = 0.0, z = wps[0].at.z(), gb = g[0];
-    for (std::size_t i = 1; i < n; ++i) {
-      const double ga = (i + 1 < n) ? g[i] : 0.0;
-      if (ga == gb) continue;
-      const double w = window[i];
-      const double a = s_mid[i] - 0.5 * w;
-      grades_.push_back(Grade{s, a - s, z, gb, gb});
-      z += gb * (a - s);
-      grades_.push_back(Grade{a, w, z, gb, ga});
-      z += w * 0.5 * (gb + ga);
-      s = a + w;
-      gb = ga;
-    }
-    grades_.push_back(Grade{s, kInf, z, gb, gb});
+  double s = 0.0, z = wps[0].at.z(), gb = g[0];
+  for (std::size_t i = 1; i < n; ++i) {
+    const double ga = (i + 1 < n) ? g[i] : 0.0;
+    if (ga == gb) continue;
+    const double w = window[i];
+    const double a = s_mid[i] - 0.5 * w;
+    vt.grades.push_back(Grade{s, a - s, z, gb, gb});
+    z += gb * (a - s);
+    vt.grades.push_back(Grade{a, w, z, gb, ga});
+    z += w * 0.5 * (gb + ga);
+    s = a + w;
+    gb = ga;
   }
+  vt.grades.push_back(Grade{s, kInf, z, gb, gb});
+  return vt;
+}
 
-  // the time law of the horizontal speed: each leg's U cos(gamma), blended from each joint window's start
-  {
-    std::vector<double> uh(m);
-    for (std::size_t k = 0; k < m; ++k) uh[k] = speed[k] / std::sqrt(1.0 + g[k] * g[k]);
-    double t = 0.0, s = 0.0, u = uh[0];
-    auto hold_until = [&](double s_to) {
-      timings_.push_back(Timing{t, (s_to - s) / u, s, u, u});
-      t += (s_to - s) / u;
-      s = s_to;
-    };
-    auto blend = [&](double u_to, double dur) {
-      timings_.push_back(Timing{t, dur, s, u, u_to});
-      t += dur;
-      s += 0.5 * (u + u_to) * dur;
-      u = u_to;
-    };
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-      if (uh[i] == u) continue;
-      const double a = s_mid[i] - 0.5 * window[i];
-      if (a < s - 1e-9) {
-        throw fail("/speed_transition",
-                   FormatNumber(o.speed_transition),
-                   "the speed change into leg " + names[i - 1] + " is still going on at waypoint " + std::to_string(i) +
-                       ", where the next one starts: shorten speed_transition or lengthen the leg");
-      }
-      hold_until(a);
-      blend(uh[i], o.speed_transition);
+// the time law of the horizontal speed: each leg's U cos(gamma), blended from each joint window's start
+std::vector<WaypointPath::Timing> WaypointPath::TimeLaw(const LegPlan& legs,
+                                                        const Vertical& vertical,
+                                                        const std::vector<double>& s_mid,
+                                                        double length,
+                                                        const WaypointOptions& o) {
+  const std::size_t m = legs.len.size(), n = m + 1;
+  const std::vector<double>& g = vertical.g;
+  const std::vector<double>& window = vertical.window;
+  const std::vector<double>& speed = legs.speed;
+  std::vector<Timing> timings;
+  std::vector<double> uh(m);
+  for (std::size_t k = 0; k < m; ++k) uh[k] = speed[k] / std::sqrt(1.0 + g[k] * g[k]);
+  double t = 0.0, s = 0.0, u = uh[0];
+  auto hold_until = [&](double s_to) {
+    timings.push_back(Timing{t, (s_to - s) / u, s, u, u});
+    t += (s_to - s) / u;
+    s = s_to;
+  };
+  auto blend = [&](double u_to, double dur) {
+    timings.push_back(Timing{t, dur, s, u, u_to});
+    t += dur;
+    s += 0.5 * (u + u_to) * dur;
+    u = u_to;
+  };
+  constexpr std::size_t kField = Violation::kNoWaypoint;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    if (uh[i] == u) continue;
+    const double a = s_mid[i] - 0.5 * window[i];
+    if (a < s - 1e-9) {
+      throw Violation{kField,
+                      "speed_transition",
+                      FormatNumber(o.speed_transition),
+                      "the speed change into leg " + legs.names[i - 1] + " is still going on at waypoint " +
+                          std::to_string(i) +
+                          ", where the next one starts: shorten speed_transition or lengthen the leg"};
     }
-    if (s > length_ + 1e-9) {
-      throw fail("/speed_transition",
-                 FormatNumber(o.speed_transition),
-                 "the last speed change ends after the last waypoint: shorten speed_transition or lengthen the leg");
-    }
-    if (o.end == MissionEnd::kStop) {
-      hold_until(length_);
-      blend(0.0, o.stop_time);
-      timings_.push_back(Timing{t, kInf, s, 0.0, 0.0});
-    } else {
-      // after the end the path is level: the horizontal speed becomes the last leg's path speed,
-      // from the start of the end's grade blend
-      if (speed[m - 1] != u) {
-        hold_until(std::max(s, length_ - 0.5 * window[n - 1]));
-        blend(speed[m - 1], o.speed_transition);
-      }
-      timings_.push_back(Timing{t, kInf, s, u, u});
-    }
+    hold_until(a);
+    blend(uh[i], o.speed_transition);
   }
-  end_time_ = TimeAt(length_);
+  if (s > length + 1e-9) {
+    throw Violation{kField,
+                    "speed_transition",
+                    FormatNumber(o.speed_transition),
+                    "the last speed change ends after the last waypoint: shorten speed_transition or lengthen the leg"};
+  }
+  if (o.end == MissionEnd::kStop) {
+    hold_until(length);
+    blend(0.0, o.stop_time);
+    timings.push_back(Timing{t, kInf, s, 0.0, 0.0});
+  } else {
+    // after the end the path is level: the horizontal speed becomes the last leg's path speed,
+    // from the start of the end's grade blend
+    if (speed[m - 1] != u) {
+      hold_until(std::max(s, length - 0.5 * window[n - 1]));
+      blend(speed[m - 1], o.speed_transition);
+    }
+    timings.push_back(Timing{t, kInf, s, u, u});
+  }
+  return timings;
+}
 
-  // the legs in time; their straight parts lie between the joint windows
+// the legs in time (the time law set); their straight parts lie between the joint windows
+std::vector<Leg> WaypointPath::LegTimes(const LegPlan& legs,
+                                        const std::vector<double>& s_mid,
+                                        const std::vector<double>& window,
+                                        const WaypointOptions& o) const {
+  const std::size_t m = legs.len.size(), n = m + 1;
+  std::vector<Leg> out;
   for (std::size_t k = 0; k < m; ++k) {
-    Leg leg{names[k], TimeAt(s_mid[k]), TimeAt(s_mid[k + 1]), 0.0, 0.0};
+    Leg leg{legs.names[k], TimeAt(s_mid[k]), TimeAt(s_mid[k + 1]), 0.0, 0.0};
     leg.straight_t0 = TimeAt(s_mid[k] + 0.5 * window[k]);
     leg.straight_t1 = TimeAt(s_mid[k + 1] - 0.5 * window[k + 1]);
-    legs_.push_back(leg);
+    out.push_back(leg);
   }
   Leg end{"end", end_time_, kInf, 0.0, 0.0};
   if (o.end != MissionEnd::kLoiter) {
     end.straight_t0 = TimeAt(length_ + 0.5 * window[n - 1]);
     end.straight_t1 = kInf;
   }
-  legs_.push_back(end);
+  out.push_back(end);
+  return out;
 }
 
 double WaypointPath::TimeAt(double s) const {
@@ -341,8 +416,8 @@ double WaypointPath::TimeAt(double s) const {
 }
 
 void WaypointPath::Progress(double t, double* s, double* s_dot, double* s_ddot) const {
-  auto it = std::upper_bound(
-      timings_.begin(), timings_.end(), t, [](double tt, const Timing& tm) { return tt < tm.t0; });
+  auto it =
+      std::upper_bound(timings_.begin(), timings_.end(), t, [](double tt, const Timing& tm) { return tt < tm.t0; });
   const Timing& tm = (it == timings_.begin()) ? timings_.front() : *(it - 1);
   const double tau = t - tm.t0;
   if (tm.u0 == tm.u1) {
@@ -359,8 +434,13 @@ void WaypointPath::Progress(double t, double* s, double* s_dot, double* s_ddot) 
 }
 
 void WaypointPath::Geometry(double s, Eigen::Vector2d* p, double* psi, double* kappa) const {
-  auto it = std::upper_bound(pieces_.begin(), pieces_.end(), s, [](double ss, const Piece& pc) { return ss < pc.s0; });
-  const Piece& pc = (it == pieces_.begin()) ? pieces_.front() : *(it - 1);
+  GeometryOf(pieces_, s, p, psi, kappa);
+}
+
+void WaypointPath::GeometryOf(
+    const std::vector<Piece>& pieces, double s, Eigen::Vector2d* p, double* psi, double* kappa) {
+  auto it = std::upper_bound(pieces.begin(), pieces.end(), s, [](double ss, const Piece& pc) { return ss < pc.s0; });
+  const Piece& pc = (it == pieces.begin()) ? pieces.front() : *(it - 1);
   const double tau = s - pc.s0;
   if (pc.k0 == pc.k1) {
     // line or arc in closed form; for |k tau| small the chord is tau (cos, sin)(psi0 + k tau / 2) sinc(k tau / 2)
@@ -390,10 +470,9 @@ void WaypointPath::Geometry(double s, Eigen::Vector2d* p, double* psi, double* k
     return;
   }
   const double pa = heading(a), pm = heading(a + 0.5 * h);
-  *p = pc.nodes[static_cast<std::size_t>(j)] +
-       h / 6.0 *
-           Eigen::Vector2d(std::cos(pa) + 4.0 * std::cos(pm) + std::cos(*psi),
-                           std::sin(pa) + 4.0 * std::sin(pm) + std::sin(*psi));
+  *p = pc.nodes[static_cast<std::size_t>(j)] + h / 6.0 *
+                                                   Eigen::Vector2d(std::cos(pa) + 4.0 * std::cos(pm) + std::cos(*psi),
+                                                                   std::sin(pa) + 4.0 * std::sin(pm) + std::sin(*psi));
 }
 
 void WaypointPath::Depth(double s, double* z, double* g, double* g_s) const {

@@ -41,13 +41,14 @@ inline constexpr std::size_t kMaxMissionWaypoints = 10000;
 
 /// One waypoint. `speed` and `leg` belong to the leg that ends here (not given on the first).
 struct Waypoint {
-  Eigen::Vector3d at{Eigen::Vector3d::Zero()};              // m, NED; z is the depth
+  Eigen::Vector3d at{Eigen::Vector3d::Zero()};             // m, NED; z is the depth
   double speed{std::numeric_limits<double>::quiet_NaN()};  // m/s, path speed of the leg; unset: trajectory/speed
-  std::string leg;                                          // name of the leg; empty: "legK" (K from 1)
+  std::string leg;                                         // name of the leg; empty: "legK" (K from 1)
 
   void VisitFields(FieldVisitor& v) {
     v.Field("at", &at, Closed(-1e7, 1e7), "m", "[north, east, depth] of the waypoint (NED)", Presence::kRequired);
-    v.Field("speed", &speed, OrUnset(Positive()), "m/s", "path speed on the leg ending here (default trajectory/speed)");
+    v.Field(
+        "speed", &speed, OrUnset(Positive()), "m/s", "path speed on the leg ending here (default trajectory/speed)");
     v.Text("leg", &leg, "name of the leg ending here (default legK), for metric windows and reports");
   }
 };
@@ -60,11 +61,11 @@ struct Survey {
   static constexpr std::array<const char*, 2> kSideNames{"right", "left"};
 
   Eigen::Vector3d corner{Eigen::Vector3d::Zero()};         // m, NED start of the first line; z: survey depth
-  double heading_deg{0.0};                                  // deg, heading of the first line
-  double line_length{200.0};                                // m
-  double line_spacing{50.0};                                // m
-  int lines{0};                                             // 0: no survey
-  Side side{Side::kRight};                                  // where line 2 lies, seen along line 1
+  double heading_deg{0.0};                                 // deg, heading of the first line
+  double line_length{200.0};                               // m
+  double line_spacing{50.0};                               // m
+  int lines{0};                                            // 0: no survey
+  Side side{Side::kRight};                                 // where line 2 lies, seen along line 1
   double speed{std::numeric_limits<double>::quiet_NaN()};  // m/s; unset: trajectory/speed
 
   bool given() const { return lines > 0; }
@@ -161,8 +162,6 @@ class WaypointPath {
   double TimeAt(double s) const;
 
  private:
-  WaypointPath() = default;  // an empty path, for measuring a fillet
-
   // a piece of horizontal geometry: curvature from k0 to k1 by smootherstep over len (k0 == k1: a
   // line or an arc, in closed form); blends keep (x, y) nodes every `step` metres
   struct Piece {
@@ -180,7 +179,65 @@ class WaypointPath {
     double t0, dur, s0, u0, u1;
   };
 
-  void AddPiece(double len, double k0, double k1);
+  // a rule the mission breaks, located by waypoint index and field (not by JSON path: the
+  // constructor names the path, as the waypoints came from the list or the survey)
+  struct Violation {
+    static constexpr std::size_t kNoWaypoint = static_cast<std::size_t>(-1);
+    std::size_t waypoint;  // kNoWaypoint: a field of the trajectory, or the waypoint list itself
+    const char* field;     // the waypoint's ("at", "leg", "speed"), the trajectory's ("end"), or "" (the list)
+    std::string value;     // the offending value, as the message shows it
+    std::string rule;      // what it breaks
+  };
+
+  // the stages of the construction, in order; each throws Violation for a broken rule
+  // legs k = 0..m-1 (ending at waypoint k + 1): horizontal length (m), heading psi (rad, unwrapped
+  // along the path), path speed (m/s), name
+  struct LegPlan {
+    std::vector<double> len, psi, speed;
+    std::vector<std::string> names;
+  };
+  // the fillet at each waypoint i (zero at the first and the last): peak curvature (1/m), arc
+  // length, tangent distance from the waypoint, whole length (m)
+  struct FilletPlan {
+    std::vector<double> kpeak, arc, tangent, length;
+  };
+  // the horizontal path: its pieces, the arc length at each waypoint (a fillet's midpoint) and to
+  // the last one (m)
+  struct Horizontal {
+    std::vector<Piece> pieces;
+    std::vector<double> s_mid;
+    double length;
+  };
+  // the depth profile: each leg's grade (-), each waypoint's joint window (m), the grade pieces
+  struct Vertical {
+    std::vector<double> g, window;
+    std::vector<Grade> grades;
+  };
+  static void CheckWaypoints(const std::vector<Waypoint>& wps, const WaypointOptions& o);
+  static LegPlan Legs(const std::vector<Waypoint>& wps, double default_speed);
+  static FilletPlan Fillets(const LegPlan& legs, const WaypointOptions& o);
+  static Horizontal HorizontalGeometry(const std::vector<Waypoint>& wps,
+                                       const LegPlan& legs,
+                                       const FilletPlan& fillets,
+                                       const WaypointOptions& o);
+  static Vertical Grades(const std::vector<Waypoint>& wps,
+                         const LegPlan& legs,
+                         const FilletPlan& fillets,
+                         const std::vector<double>& s_mid,
+                         const WaypointOptions& o);
+  static std::vector<Timing> TimeLaw(const LegPlan& legs,
+                                     const Vertical& vertical,
+                                     const std::vector<double>& s_mid,
+                                     double length,
+                                     const WaypointOptions& o);
+  std::vector<Leg> LegTimes(const LegPlan& legs,
+                            const std::vector<double>& s_mid,
+                            const std::vector<double>& window,
+                            const WaypointOptions& o) const;
+
+  // appends a piece from where the last one ends
+  static void AddPiece(double len, double k0, double k1, std::vector<Piece>* pieces);
+  static void GeometryOf(const std::vector<Piece>& pieces, double s, Eigen::Vector2d* p, double* psi, double* kappa);
   void Geometry(double s, Eigen::Vector2d* p, double* psi, double* kappa) const;
   void Depth(double s, double* z, double* g, double* g_s) const;
   void Progress(double t, double* s, double* s_dot, double* s_ddot) const;
