@@ -93,7 +93,9 @@ TEST_P(ControllerPropertyTest, SignalsAreWrittenOncePerNameWithUniqueNames) {
   std::vector<double> sig(names.size() + 1, sentinel);
   c().GetSignals(sig.data());
   EXPECT_EQ(sig.back(), sentinel);
-  if (!names.empty()) EXPECT_NE(sig[names.size() - 1], sentinel);
+  if (!names.empty()) {
+    EXPECT_NE(sig[names.size() - 1], sentinel);
+  }
 }
 
 // the log columns of the model-based controller, as they were named before they came from one list

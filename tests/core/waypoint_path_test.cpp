@@ -258,7 +258,9 @@ TEST(WaypointPathTest, SurveyExpandsToAlternatingLinesAtTheSpacing) {
     EXPECT_NEAR(b.y() - a.y(), i % 2 == 0 ? 300 : -300, 1e-9);  // alternating
     EXPECT_EQ(a.z(), 30);
     EXPECT_EQ(w[2 * i + 1].leg, "line" + std::to_string(i + 1));
-    if (i > 0) EXPECT_EQ(w[2 * i].leg, "turn" + std::to_string(i));
+    if (i > 0) {
+      EXPECT_EQ(w[2 * i].leg, "turn" + std::to_string(i));
+    }
   }
   // and the mission built from it: 9 legs and the end
   TrajectoryParams p;
