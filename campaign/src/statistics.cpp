@@ -86,9 +86,35 @@ MetricSummary Summarize(const std::vector<double>& values, const BootstrapOption
       for (int k = 0; k < 6; ++k) reps[k].push_back(rep[k]);
     }
   }
-  Interval* out[6] = {&s.mean, &s.median, &s.p90, &s.p99, &s.worst, &s.cvar};
-  for (int k = 0; k < 6; ++k) *out[k] = FromReplicates(point[k], &reps[k], o.confidence);
+  s.mean = FromReplicates(point[0], &reps[0], o.confidence);
+  s.cvar = FromReplicates(point[5], &reps[5], o.confidence);
+  s.median = QuantileInterval(x, 0.5, o.confidence);
+  s.p90 = QuantileInterval(x, 0.9, o.confidence);
+  s.p99 = QuantileInterval(x, 0.99, o.confidence);
+  s.worst = {point[4], kNaN, kNaN};
   return s;
+}
+
+Interval QuantileInterval(const std::vector<double>& sorted, double p, double confidence) {
+  const std::size_t n = sorted.size();
+  Interval out{Quantile(sorted, p), kNaN, kNaN};
+  if (n == 0 || !(p > 0.0 && p < 1.0)) return out;
+  const double alpha = 1.0 - confidence, nd = static_cast<double>(n);
+  // F(k) = P(B <= k), B ~ Binomial(n, p), summed term by term in log space
+  const double log_p = std::log(p), log_q = std::log1p(-p), log_n = std::lgamma(nd + 1.0);
+  double cdf = 0.0;  // F(k - 1) at the top of the loop for rank k
+  for (std::size_t k = 1; k <= n; ++k) {
+    // rank k: F(k - 1) = P(B <= k - 1)
+    const double j = static_cast<double>(k - 1);
+    cdf += std::exp(log_n - std::lgamma(j + 1.0) - std::lgamma(nd - j + 1.0) + j * log_p + (nd - j) * log_q);
+    const double f = std::min(cdf, 1.0);
+    if (f <= alpha / 2.0) out.lo = sorted[k - 1];  // the largest rank l with F(l - 1) <= alpha / 2
+    if (f >= 1.0 - alpha / 2.0) {                  // the smallest rank u with F(u - 1) >= 1 - alpha / 2
+      out.hi = sorted[k - 1];
+      break;
+    }
+  }
+  return out;
 }
 
 Interval Proportion(const std::vector<bool>& hits, const BootstrapOptions& o) {

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "auv/random.hpp"
 
@@ -36,7 +38,9 @@ TEST(StatisticsTest, SummaryLeavesOutNonFiniteValuesAndIsDeterministicForASeed) 
   EXPECT_EQ(a.mean.hi, b.mean.hi);
   EXPECT_LE(a.mean.lo, a.mean.value);
   EXPECT_GE(a.mean.hi, a.mean.value);
-  EXPECT_LE(a.worst.hi, 5.0);  // a resample's maximum is never above the sample's
+  // the worst value claims no interval (a resample's maximum is never above the sample's, so a
+  // bootstrap "interval" of it could never cover the population's)
+  EXPECT_TRUE(std::isnan(a.worst.lo) && std::isnan(a.worst.hi));
 }
 
 // the 90 % interval of the mean of 80 exponential(1) draws covers the true mean 1 in about 90 %
@@ -182,6 +186,54 @@ TEST(RateIntervalTest, WilsonIntervalOfAWinRate) {
   const Interval zero = Wilson(0.0, 20, 0.95);
   EXPECT_EQ(zero.lo, 0.0);
   EXPECT_NEAR(zero.hi, 0.16113, 1e-5);  // z^2 / (n + z^2)
+}
+
+}  // namespace
+}  // namespace auv::campaign
+
+namespace auv::campaign {
+namespace {
+
+TEST(QuantileIntervalTest, OrderStatisticRanksOfTheMedianOf100AreTheBinomialOnes) {
+  // 1..100: the 95 % interval of the median is [x_(40), x_(61)] (the binomial ranks for n = 100)
+  std::vector<double> x;
+  for (int i = 1; i <= 100; ++i) x.push_back(i);
+  const Interval m = QuantileInterval(x, 0.5, 0.95);
+  EXPECT_DOUBLE_EQ(m.value, 50.5);
+  EXPECT_EQ(m.lo, 40.0);
+  EXPECT_EQ(m.hi, 61.0);
+}
+
+TEST(QuantileIntervalTest, AnExtremeQuantileOfFewRunsClaimsNoBoundItCannotHave) {
+  // the p99 of 50 values: P(B <= 49) = 1 - 0.99^50 = 0.395 < 0.975, so no rank is an upper bound
+  std::vector<double> x;
+  for (int i = 1; i <= 50; ++i) x.push_back(i);
+  const Interval p99 = QuantileInterval(x, 0.99, 0.95);
+  EXPECT_TRUE(std::isnan(p99.hi));
+  EXPECT_TRUE(std::isfinite(p99.lo));
+  // the summary's worst value claims no interval at all
+  BootstrapOptions o;
+  o.resamples = 50;
+  const MetricSummary s = Summarize(x, o);
+  EXPECT_EQ(s.worst.value, 50.0);
+  EXPECT_TRUE(std::isnan(s.worst.lo) && std::isnan(s.worst.hi));
+}
+
+TEST(QuantileIntervalTest, CoversTheTrueQuantileAtLeastAtItsLevel) {
+  // exponential samples (true p90 = ln 10), 400 seeds of n = 50 and n = 200: coverage >= 95 % up to
+  // the binomial noise of 400 trials (the exact coverage is at least 95 % by construction)
+  for (int n : {50, 200}) {
+    int covered = 0, trials = 400;
+    for (int seed = 0; seed < trials; ++seed) {
+      Rng rng(static_cast<std::uint64_t>(1000 + seed));
+      std::vector<double> x(static_cast<std::size_t>(n));
+      for (double& v : x) v = -std::log(1.0 - rng.Uniform01());
+      std::sort(x.begin(), x.end());
+      const Interval i = QuantileInterval(x, 0.9, 0.95);
+      covered += (i.lo <= std::log(10.0) && std::log(10.0) <= i.hi) ? 1 : 0;
+    }
+    EXPECT_GE(covered, 0.95 * trials - 3.0 * std::sqrt(0.95 * 0.05 * trials)) << "n " << n;
+  }
 }
 
 }  // namespace

@@ -28,7 +28,18 @@ double Quantile(const std::vector<double>& sorted, double p);
 /// are lower-is-better, so the largest are the worst).
 double Cvar(const std::vector<double>& sorted, double alpha);
 
-/// One metric over the runs of one entry.
+/// The distribution-free interval of the p-quantile of the population that `sorted` (n values,
+/// ascending) is a sample of, from its order statistics: [x_(l), x_(u)] (1-based) with
+/// P(x_(l) <= xi_p <= x_(u)) = F(u - 1) - F(l - 1) >= confidence, F the CDF of Binomial(n, p), l
+/// the largest rank with F(l - 1) <= alpha / 2 and u the smallest with F(u - 1) >= 1 - alpha / 2.
+/// A bound no rank reaches (too few values for an extreme quantile: the p99 of 50 runs has no
+/// upper bound) is NaN: no interval is claimed there. The value is Quantile(sorted, p).
+Interval QuantileInterval(const std::vector<double>& sorted, double p, double confidence);
+
+/// One metric over the runs of one entry. Mean and CVaR carry percentile-bootstrap intervals; the
+/// median, p90 and p99 distribution-free order-statistic intervals (QuantileInterval); the worst
+/// value none (lo, hi NaN: a sample's maximum bounds nothing from above, and a bootstrap of it
+/// never covers the population's).
 struct MetricSummary {
   long n{0};  // finite values
   Interval mean, median, p90, p99, worst, cvar;
