@@ -44,6 +44,18 @@ bool IsDirect(const fs::file_status& st) {
          st.type() == fs::file_type::socket || st.type() == fs::file_type::block;
 }
 
+// a symbolic link to nothing: its target does not exist (dangling) or cannot be resolved (a loop)
+bool IsBrokenLink(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_symlink(fs::symlink_status(path, ec))) return false;
+  const fs::file_status st = fs::status(path, ec);
+  return ec || !fs::exists(st);
+}
+
+const char* const kBrokenLinkRule =
+    "is a symbolic link to nothing (its target does not exist, or the links loop): an output is written "
+    "through a link only to an existing file, and a link is never replaced by a file";
+
 }  // namespace
 
 void RegisterTemporary(const std::string& path) {
@@ -123,6 +135,7 @@ std::string ReadTextFile(const std::string& path, const std::string& what, std::
 
 void CheckOutputPath(const std::string& option, const std::string& path) {
   if (path.empty() || path == "-") return;
+  if (IsBrokenLink(path)) throw ConfigError("", option, path, kBrokenLinkRule);
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);  // follows a symlink
   if (fs::is_directory(st)) throw ConfigError("", option, path, "is a folder, not a file name");
@@ -177,6 +190,7 @@ OutputFile::OutputFile(const std::string& path) : path_(path), target_(path) {
     direct_ = true;
     return;
   }
+  if (IsBrokenLink(path)) throw ConfigError("", "", path, kBrokenLinkRule);
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (fs::is_directory(st)) throw ConfigError("", "", path, "is a folder, not a file name");
@@ -186,7 +200,8 @@ OutputFile::OutputFile(const std::string& path) : path_(path), target_(path) {
     direct_ = true;
     return;
   }
-  // a symlink is followed: the temporary file goes beside its target, which the rename replaces
+  // a symlink (to an existing file) is followed: the temporary file goes beside its target, which
+  // the rename replaces
   if (fs::is_symlink(fs::symlink_status(path, ec))) {
     const fs::path t = fs::weakly_canonical(path, ec);
     if (!ec) target_ = t.string();

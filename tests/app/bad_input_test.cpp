@@ -22,7 +22,7 @@ using nlohmann::json;
 struct BadInput {
   std::string name;                          // test name
   std::string args;                          // {D}: the test folder, {KEEP}: the kept file, {KEEPDIR}: the kept folder
-  std::map<std::string, std::string> files;  // written into {D} first
+  std::map<std::string, std::string> files;  // written into {D} first ("-> TARGET": a symbolic link to TARGET)
   std::string expect;                        // in the one-line message
   std::string file;                          // the file the message names ("" = a flag; {D} substituted)
 };
@@ -776,6 +776,27 @@ void CheckAndPlotCases(std::vector<BadInput>* out) {
                   ""});
 }
 
+// outputs that are not files to replace, outputs over inputs, explicitly empty values, options
+// that would be silently ignored: refused before anything is read or written
+void OutputAndFlagValueCases(std::vector<BadInput>* out) {
+  // a symbolic link to nothing is neither replaced by a file nor followed to create one
+  out->push_back({"run_report_dangling_symlink",
+                  "run table1 --report {D}/r.json --log {KEEP}",
+                  {{"r.json", "-> /nonexistent/x.json"}},
+                  "--report: is a symbolic link to nothing",
+                  ""});
+  out->push_back({"run_log_looping_symlink",
+                  "run table1 --log {D}/loop.csv --report {KEEP}",
+                  {{"loop.csv", "-> loop.csv"}},
+                  "--log: is a symbolic link to nothing",
+                  ""});
+  out->push_back({"excite_out_dangling_symlink",
+                  "excite --out {D}/log.csv --truth {KEEP}",
+                  {{"log.csv", "-> {D}/no/such/log.csv"}},
+                  "--out: is a symbolic link to nothing",
+                  ""});
+}
+
 void FlagCases(std::vector<BadInput>* out) {
   for (const auto& [name, args, expect] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {"run_log_every_zero", "run table1 --log-every 0 --report {KEEP}", "--log-every: must be an integer >= 1"},
@@ -812,6 +833,7 @@ std::vector<BadInput> Cases() {
   ExciteAndFitCases(&out);
   CheckAndPlotCases(&out);
   FlagCases(&out);
+  OutputAndFlagValueCases(&out);
   return out;
 }
 
@@ -820,7 +842,13 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 TEST_P(BadInputTest, ExitsTwoWithOneLineNamingTheInputAndTouchesNoOutput) {
   const BadInput& c = GetParam();
   const std::string dir = auv::test::TestDir();
-  for (const auto& [name, text] : c.files) std::ofstream(dir + "/" + name) << text;
+  for (const auto& [name, text] : c.files) {
+    if (text.rfind("-> ", 0) == 0) {
+      fs::create_symlink(Substitute(text.substr(3), dir), dir + "/" + name);
+    } else {
+      std::ofstream(dir + "/" + name) << text;
+    }
+  }
   std::ofstream(dir + "/keep.out") << "previous output";
   fs::create_directories(dir + "/keepdir");
   std::ofstream(dir + "/keepdir/previous.txt") << "previous";
@@ -838,6 +866,11 @@ TEST_P(BadInputTest, ExitsTwoWithOneLineNamingTheInputAndTouchesNoOutput) {
   EXPECT_EQ(entries, 1) << "an output folder was written";
   for (const auto& e : fs::directory_iterator(dir)) {
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  }
+  for (const auto& [name, text] : c.files) {
+    if (text.rfind("-> ", 0) == 0) {
+      EXPECT_TRUE(fs::is_symlink(dir + "/" + name)) << name << " was replaced";
+    }
   }
 }
 

@@ -1,5 +1,6 @@
-// The one file writer: atomic replacement of regular files, symlinks followed, devices and FIFOs
-// written directly and never replaced, folders refused, nothing left behind on failure.
+// The one file writer: atomic replacement of regular files, symlinks to files followed, symlinks to
+// nothing refused, devices and FIFOs written directly and never replaced, folders refused, nothing
+// left behind on failure.
 
 #include "auv/io/files.hpp"
 
@@ -60,6 +61,33 @@ TEST(FilesTest, ASymlinkIsFollowedAndStaysALink) {
   auv::io::WriteOutput(link, "through the link");
   EXPECT_TRUE(fs::is_symlink(link));
   EXPECT_EQ(Slurp(target), "through the link");
+}
+
+// a dangling or looping link is refused as an output, by the check and by the writer: it is
+// neither replaced by a regular file nor followed to create a file where it points
+TEST(FilesTest, ASymlinkToNothingIsRefusedAndStaysALink) {
+  const std::string dangling = TestPath("dangling.json"), loop_a = TestPath("a.json"), loop_b = TestPath("b.json");
+  fs::create_symlink(TestPath("no/such/x.json"), dangling);
+  fs::create_symlink(TestPath("missing.json"), TestPath("to_missing.json"));
+  fs::create_symlink(loop_b, loop_a);
+  fs::create_symlink(loop_a, loop_b);
+  for (const std::string& link : {dangling, TestPath("to_missing.json"), loop_a}) {
+    try {
+      auv::io::CheckOutputPath("--report", link);
+      ADD_FAILURE() << "no error for " << link;
+    } catch (const auv::ConfigError& e) {
+      EXPECT_EQ(e.path(), "--report");
+      EXPECT_EQ(e.value(), link);
+      EXPECT_NE(e.rule().find("symbolic link to nothing"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(auv::io::WriteOutput(link, "x"), auv::ConfigError) << link;
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link))) << link;
+  }
+  EXPECT_FALSE(fs::exists(fs::symlink_status(TestPath("missing.json"))));
+  int links = 0, others = 0;  // no file was created beside the links (no temporary file either)
+  for (const auto& e : fs::directory_iterator(auv::test::TestDir())) ++(e.is_symlink() ? links : others);
+  EXPECT_EQ(links, 4);
+  EXPECT_EQ(others, 0);
 }
 
 TEST(FilesTest, ACharacterDeviceIsWrittenNotReplaced) {

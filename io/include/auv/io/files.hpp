@@ -4,7 +4,12 @@
 ///
 /// How an output path is treated (WriteOutput, OutputFile):
 ///  - `-` is standard output;
-///  - a symbolic link is followed, and its target is what gets written;
+///  - a symbolic link to an existing file is followed, deliberately: its target is what gets
+///    written (replaced as below), the link stays (a results folder may link to a shared file);
+///  - a symbolic link to nothing (dangling, or links in a loop) is bad input (ConfigError naming the
+///    option, the path and the rule): following it would create a file wherever it points, and
+///    replacing it would turn the link into a regular file, and nothing but a regular file is
+///    ever replaced;
 ///  - a regular file, or a path that does not exist yet, is written to a temporary file beside it
 ///    (`.NAME.tmp.PID`), flushed, then renamed over it: a reader never sees a half-written file, and
 ///    a failure (or SIGINT, SIGTERM) leaves the old file as it was and no temporary file behind;
@@ -37,7 +42,8 @@ std::string ReadTextFile(const std::string& path,
                          std::size_t max_bytes = kMaxInputBytes);
 
 /// Checks, before any work is done, that `path` can be an output (see the file comment): throws
-/// ConfigError naming `option` (e.g. "--report") otherwise.
+/// ConfigError naming `option` (e.g. "--report") otherwise (a folder, a missing output folder, a
+/// symbolic link to nothing).
 void CheckOutputPath(const std::string& option, const std::string& path);
 
 /// Checks that no path is given for two outputs, and that no output is one of the inputs (the
@@ -50,7 +56,8 @@ void CheckDistinctPaths(const std::vector<std::pair<std::string, std::string>>& 
 /// FIFO or standard output itself. Destroyed without Commit(), it removes its temporary file.
 class OutputFile {
  public:
-  /// Opens the output (see the file comment). Throws std::runtime_error naming the path on failure.
+  /// Opens the output (see the file comment). Throws ConfigError for a folder or a symbolic link to
+  /// nothing, std::runtime_error naming the path on any other failure.
   explicit OutputFile(const std::string& path);
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;
