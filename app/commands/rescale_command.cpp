@@ -26,6 +26,7 @@ struct RescaleArgs {
 
 int Rescale(const RescaleArgs& a) {
   io::CheckOutputPath("--out", a.out);
+  io::CheckDistinctPaths({{"--out", a.out}}, {{"GAINS", a.gains}, {"--to", a.to}, {"--from", a.from}});
   const ControllerType& type = ControllerOfGainsFile(a.gains);
   std::string source;
   const std::unique_ptr<Gains> gains = LoadGains(type, a.gains, &source);

@@ -795,6 +795,12 @@ void OutputAndFlagValueCases(std::vector<BadInput>* out) {
                   {{"log.csv", "-> {D}/no/such/log.csv"}},
                   "--out: is a symbolic link to nothing",
                   ""});
+  // an output over its own input
+  out->push_back({"rescale_out_is_its_input",
+                  "rescale {KEEP} --to table1 --out {KEEP}",
+                  {},
+                  "--out: is also an input (GAINS)",
+                  ""});
 }
 
 void FlagCases(std::vector<BadInput>* out) {
