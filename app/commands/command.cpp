@@ -8,6 +8,16 @@
 
 namespace auv::app {
 
+namespace {
+
+// An explicitly empty value (`--report ''`, `-c ''`) is refused as the command line is parsed:
+// the commands take "" for "not given", so it would silently be ignored (no output written, the
+// default controller). The validator has no description, so the help text stays as it was.
+const CLI::Validator kNotEmpty(
+    [](std::string& value) { return value.empty() ? std::string("must not be empty") : std::string(); }, "", "");
+
+}  // namespace
+
 void Progress::operator()(double f) const {
   if (!enabled_) return;
   std::fprintf(stderr, "\r%s %3.0f %%", label_.c_str(), 100.0 * f);
@@ -29,19 +39,19 @@ Arguments AddSubcommand(CLI::App& app, const std::string& name, const std::strin
 bool Selected(const CLI::App* cmd) { return cmd->parsed(); }
 
 Arguments& Arguments::Positional(const std::string& name, std::string* value, const std::string& help, bool required) {
-  CLI::Option* o = cmd_->add_option(name, *value, help);
+  CLI::Option* o = cmd_->add_option(name, *value, help)->check(kNotEmpty);
   if (required) o->required();
   if (!value->empty()) o->capture_default_str();
   return *this;
 }
 
 Arguments& Arguments::Positionals(const std::string& name, std::vector<std::string>* values, const std::string& help) {
-  cmd_->add_option(name, *values, help)->required();
+  cmd_->add_option(name, *values, help)->required()->check(kNotEmpty);
   return *this;
 }
 
 Arguments& Arguments::Option(const std::string& flags, std::string* value, const std::string& help, bool required) {
-  CLI::Option* o = cmd_->add_option(flags, *value, help);
+  CLI::Option* o = cmd_->add_option(flags, *value, help)->check(kNotEmpty);
   if (required) o->required();
   if (!value->empty()) o->capture_default_str();
   return *this;

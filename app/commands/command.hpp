@@ -33,7 +33,8 @@ class Arguments {
  public:
   explicit Arguments(CLI::App* cmd) : cmd_(cmd) {}
   CLI::App* app() const { return cmd_; }
-  /// A positional argument (a file, a name); its current value is shown as the default.
+  /// A positional argument (a file, a name); its current value is shown as the default. Text
+  /// arguments and options given explicitly empty ('') are refused ("must not be empty", exit 2).
   Arguments& Positional(const std::string& name, std::string* value, const std::string& help, bool required = false);
   /// One or more positional arguments (required).
   Arguments& Positionals(const std::string& name, std::vector<std::string>* values, const std::string& help);

@@ -801,6 +801,44 @@ void OutputAndFlagValueCases(std::vector<BadInput>* out) {
                   {},
                   "--out: is also an input (GAINS)",
                   ""});
+  // a flag's case: {D}/log.csv is a small log
+  auto flag = [out](const std::string& name, const std::string& args, const std::string& expect) {
+    out->push_back({name, args, {{"log.csv", "t,x\n0,1\n0.01,2\n"}}, expect, ""});
+  };
+  // an explicitly empty value is not "not given": every command's outputs, and names (the inputs
+  // do not exist: without the check nothing would run either, and the message would not name the flag)
+  flag("run_report_empty", "run {D}/none.json --report '' --log {KEEP}", "--report: must not be empty");
+  flag("run_log_empty", "run {D}/none.json --log '' --report {KEEP}", "--log: must not be empty");
+  flag("run_plot_empty", "run {D}/none.json --plot '' --report {KEEP}", "--plot: must not be empty");
+  flag("run_controller_empty", "run {D}/none.json -c '' --report {KEEP}", "--controller: must not be empty");
+  flag("run_scenario_empty", "run '' --report {KEEP}", "scenario: must not be empty");
+  flag("compare_out_empty", "compare {D}/none.json -q --out ''", "--out: must not be empty");
+  flag("tune_out_empty", "tune {D}/none.json -q --out ''", "--out: must not be empty");
+  flag("tune_checkpoint_empty",
+       "tune {D}/none.json -q --checkpoint '' --out {KEEPDIR}",
+       "--checkpoint: must not be empty");
+  flag("tune_resume_empty", "tune {D}/none.json -q --resume '' --out {KEEPDIR}", "--resume: must not be empty");
+  flag("fit_out_empty", "fit {D}/none.csv --out ''", "--out: must not be empty");
+  flag("fit_report_empty", "fit {D}/none.csv --out {KEEP} --report ''", "--report: must not be empty");
+  flag("excite_out_empty", "excite {D}/none.json --out '' --truth {KEEP}", "--out: must not be empty");
+  flag("excite_truth_empty", "excite {D}/none.json --out {KEEP} --truth ''", "--truth: must not be empty");
+  flag("rescale_out_empty", "rescale {D}/none.json --to table1 --out ''", "--out: must not be empty");
+  flag("plot_out_empty", "plot {D}/none.csv --out ''", "--out: must not be empty");
+  flag("plot_name_empty", "plot {D}/none.csv --out {KEEPDIR} --name ''", "--name: must not be empty");
+  flag("check_tolerance_empty",
+       "check {D}/none.json --baseline {D}/none.json --tolerance ''",
+       "--tolerance: must not be empty");
+  flag("bench_out_empty", "bench --bench-exe {D}/none --out ''", "--out: must not be empty");
+  flag("campaign_out_empty", "campaign {D}/none.json --out ''", "--out: must not be empty");
+  flag("evaluate_report_empty",
+       "evaluate {D}/none.json --job {D}/none.json --report '' --md {KEEP}",
+       "--report: must not be empty");
+  flag("evaluate_md_empty",
+       "evaluate {D}/none.json --job {D}/none.json --md '' --report {KEEP}",
+       "--md: must not be empty");
+  flag("evaluate_rows_empty",
+       "evaluate {D}/none.json --scenarios {D}/none.json --rows '' --report {KEEP}",
+       "--rows: must not be empty");
 }
 
 void FlagCases(std::vector<BadInput>* out) {
@@ -888,7 +926,8 @@ INSTANTIATE_TEST_SUITE_P(Battery,
 TEST(BadInputBatteryTest, CoversEverySubcommandWithOverAHundredCases) {
   const std::vector<BadInput> cases = Cases();
   EXPECT_GE(cases.size(), 100u);
-  for (const char* sub : {"run ", "compare ", "tune ", "excite ", "fit ", "check ", "plot ", "bench "}) {
+  for (const char* sub : {"run ", "compare ", "tune ", "excite ", "fit ", "check ", "plot ", "bench ", "rescale ",
+                          "campaign ", "evaluate "}) {
     int n = 0;
     for (const BadInput& c : cases) n += c.args.rfind(sub, 0) == 0 ? 1 : 0;
     EXPECT_GT(n, 0) << sub;

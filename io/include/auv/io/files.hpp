@@ -43,7 +43,8 @@ std::string ReadTextFile(const std::string& path,
 
 /// Checks, before any work is done, that `path` can be an output (see the file comment): throws
 /// ConfigError naming `option` (e.g. "--report") otherwise (a folder, a missing output folder, a
-/// symbolic link to nothing).
+/// symbolic link to nothing). An empty path is "no output" here: the command line refuses an
+/// explicitly empty value before this is called (app/commands/command.cpp).
 void CheckOutputPath(const std::string& option, const std::string& path);
 
 /// Checks that no path is given for two outputs, and that no output is one of the inputs (the
