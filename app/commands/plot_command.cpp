@@ -2,13 +2,16 @@
 // and reports into a folder, or one figure of one log into an image file.
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "auv/eval/scenario_set.hpp"
 #include "auv/fields.hpp"
+#include "auv/io/field_io.hpp"
 #include "auv/io/files.hpp"
 #include "auv/io/json.hpp"
 #include "auv/log_csv.hpp"
@@ -34,6 +37,16 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 }
 
 bool IsImage(const std::string& path) { return EndsWith(path, ".png") || EndsWith(path, ".svg"); }
+
+// a file name of an image or document format (any case): what --out names is then a file, never a folder
+bool LooksLikeImageFile(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* e : {".png", ".svg", ".pdf", ".eps", ".ps", ".jpg", ".jpeg", ".gif", ".bmp", ".tif", ".tiff", ".webp"}) {
+    if (ext == e) return true;
+  }
+  return false;
+}
 
 // writes the set into `folder` (gnuplot or not) and says what was written; 1 if a figure failed
 int Write(const std::string& folder, const report::FigureSet& set) {
@@ -111,6 +124,15 @@ int PlotFigures(const PlotArgs& a) {
 }
 
 int Plot(const PlotArgs& a) {
+  // the stem names files inside --out: a path ("../x", "a/b") would write beside or outside it
+  if (!a.name.empty()) eval::CheckOutputStem(io::Location{"", "--name"}, a.name);
+  // --out is an image (.png, .svg) or a folder: a name of another image format is neither made
+  // into that image nor silently made into a folder named like a file
+  if (!IsImage(a.out) && LooksLikeImageFile(a.out) && !fs::is_directory(a.out)) {
+    throw ConfigError("", "--out", a.out,
+                      "names a file plot cannot draw: one log is drawn into a .png or .svg file, figure sets into a "
+                      "folder");
+  }
   const bool one_log = a.inputs.size() == 1 && !EndsWith(a.inputs[0], ".json");
   if (one_log && (a.out.empty() || IsImage(a.out))) {
     return PlotOneLog(a, a.out.empty() ? fs::path(a.inputs[0]).replace_extension(".png").string() : a.out);

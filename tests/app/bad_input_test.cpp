@@ -839,6 +839,12 @@ void OutputAndFlagValueCases(std::vector<BadInput>* out) {
   flag("evaluate_rows_empty",
        "evaluate {D}/none.json --scenarios {D}/none.json --rows '' --report {KEEP}",
        "--rows: must not be empty");
+  // plot: an image name is never made a folder; the stem names files inside --out
+  flag("plot_out_pdf", "plot {D}/log.csv --out {D}/x.pdf", "--out: names a file plot cannot draw");
+  flag("plot_out_pdf_figure_set", "plot {D}/log.csv {D}/log.csv --out {D}/x.PDF", "--out: names a file plot cannot draw");
+  flag("plot_name_escapes_out",
+       "plot {D}/log.csv {D}/log.csv --out {KEEPDIR} --name ../x",
+       "--name: must be a non-empty file stem without slashes");
 }
 
 void FlagCases(std::vector<BadInput>* out) {
