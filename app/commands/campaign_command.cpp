@@ -199,7 +199,10 @@ Command AddCampaignCommand(CLI::App& app) {
       .Flag("--resume", &a->resume, "Continue from the rows already in NAME.rows.csv")
       .Flag("--figures", &a->figures, "Also write the distribution figures to OUT/figures/");
   AddProgressFlags(&args, &a->progress, &a->quiet);
-  return {args.app(), [a] { return RunCampaignCommand(*a); }};
+  return {args.app(), [a] {
+            if (a->jobs < 0) throw ConfigError("", "--jobs", std::to_string(a->jobs), "must be an integer >= 0");
+            return RunCampaignCommand(*a);
+          }};
 }
 
 }  // namespace auv::app

@@ -38,6 +38,8 @@ Arguments AddSubcommand(CLI::App& app, const std::string& name, const std::strin
 
 bool Selected(const CLI::App* cmd) { return cmd->parsed(); }
 
+bool Given(const CLI::App* cmd, const std::string& option) { return cmd->count(option) > 0; }
+
 Arguments& Arguments::Positional(const std::string& name, std::string* value, const std::string& help, bool required) {
   CLI::Option* o = cmd_->add_option(name, *value, help)->check(kNotEmpty);
   if (required) o->required();

@@ -54,6 +54,10 @@ class Arguments {
 Arguments AddSubcommand(CLI::App& app, const std::string& name, const std::string& help);
 /// True when the user chose this subcommand.
 bool Selected(const CLI::App* cmd);
+/// True when `option` ("--seed") was given on the command line of `cmd`, whatever its value: for
+/// options whose default is a value the user could also give (`excite --seed -1`), and options
+/// that have no effect in a mode (`tune --score --resume`).
+bool Given(const CLI::App* cmd, const std::string& option);
 
 /// Prints "label  42 %" on stderr, overwriting the line, when enabled.
 class Progress {

@@ -89,8 +89,10 @@ Command AddExciteCommand(CLI::App& app) {
       .Option("--seed", &a->seed, "Override the noise seed (an integer in [0, 2147483647])")
       .Option("--duration", &a->duration, "Override the manoeuvre duration (s, > 0)");
   AddProgressFlags(&args, &a->progress, &a->quiet);
-  return {args.app(), [a] {
-            if (a->seed < -1 || a->seed > 2147483647) {
+  const CLI::App* cmd = args.app();
+  return {args.app(), [a, cmd] {
+            // -1 is "not given" (the excitation file's seed): a -1 given is refused like any other
+            if (Given(cmd, "--seed") && (a->seed < 0 || a->seed > 2147483647)) {
               throw ConfigError("", "--seed", std::to_string(a->seed), "must be an integer in [0, 2147483647]");
             }
             if (!a->duration.empty()) DurationFlag(a->duration);

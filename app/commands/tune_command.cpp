@@ -231,7 +231,17 @@ Command AddTuneCommand(CLI::App& app) {
             "Search nothing: score parameter values read from stdin (a JSON array per line, the job's parameters in "
             "order) exactly as the search does, one JSON line each on stdout (for external optimizers)");
   AddProgressFlags(&args, &a->progress, &a->quiet);
-  return {args.app(), [a] {
+  const CLI::App* cmd = args.app();
+  return {args.app(), [a, cmd] {
+            if (a->score) {
+              // --score searches nothing and writes only to standard output: a search's options would be ignored
+              for (const char* option : {"--out", "--resume", "--checkpoint", "--stop-after"}) {
+                if (Given(cmd, option)) {
+                  throw ConfigError("", option, "", "has no effect with --score (it searches nothing and writes only "
+                                                    "to standard output): leave it out");
+                }
+              }
+            }
             if (a->jobs < 0) throw ConfigError("", "--jobs", std::to_string(a->jobs), "must be an integer >= 0");
             if (a->stop_after < -1) {
               throw ConfigError("", "--stop-after", std::to_string(a->stop_after), "must be an integer >= 0");

@@ -845,6 +845,18 @@ void OutputAndFlagValueCases(std::vector<BadInput>* out) {
   flag("plot_name_escapes_out",
        "plot {D}/log.csv {D}/log.csv --out {KEEPDIR} --name ../x",
        "--name: must be a non-empty file stem without slashes");
+  // values that would be taken for "not given", and options without effect in the mode chosen
+  flag("excite_seed_minus_one",
+       "excite {D}/none.json --out {KEEP} --seed -1",
+       "--seed: must be an integer in [0, 2147483647]");
+  flag("campaign_jobs_negative", "campaign {D}/none.json --jobs -1 --out {KEEPDIR}", "--jobs: must be an integer >= 0");
+  flag("tune_score_with_resume",
+       "tune {D}/none.json --score --resume {KEEP} < /dev/null",
+       "--resume: has no effect with --score");
+  flag("tune_score_with_out", "tune {D}/none.json --score --out {KEEPDIR} < /dev/null", "--out: has no effect with --score");
+  flag("tune_score_with_stop_after",
+       "tune {D}/none.json --score --stop-after 3 < /dev/null",
+       "--stop-after: has no effect with --score");
 }
 
 void FlagCases(std::vector<BadInput>* out) {
