@@ -857,6 +857,18 @@ void OutputAndFlagValueCases(std::vector<BadInput>* out) {
   flag("tune_score_with_stop_after",
        "tune {D}/none.json --score --stop-after 3 < /dev/null",
        "--stop-after: has no effect with --score");
+  // a number beyond a double, in a gains file and on the standard input of `tune --score`: the
+  // reader's rule, never the JSON library's exception text (already so; kept so)
+  out->push_back({"gains_number_overflows",
+                  "run table1 -g {D}/g.json --report {KEEP}",
+                  {{"g.json", R"({"controller": "gappc", "k0_rho1": 1e999})"}},
+                  "/k0_rho1: must be finite (the number overflows a double) (got 1e999)",
+                  "{D}/g.json"});
+  out->push_back({"tune_score_stdin_number_overflows",
+                  "tune {D}/job.json --score < {D}/values.txt",
+                  {{"job.json", TuneJob().dump()}, {"values.txt", "[1e999, 1, 1]\n"}},
+                  "/0: must be finite (the number overflows a double) (got 1e999)",
+                  "stdin line 1"});
 }
 
 void FlagCases(std::vector<BadInput>* out) {
