@@ -153,7 +153,7 @@ Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) {
       throw ConfigError("",
                         "/segments/" + std::to_string(i) + "/blend",
                         FormatNumber(blend),
-                        "must be <= the segment duration " + FormatNumber(duration),
+                        "must be <= the segment duration " + FormatSignificant(duration),
                         "trajectory");
     }
     if (blend > 0.0) {

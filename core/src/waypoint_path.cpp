@@ -146,7 +146,7 @@ WaypointPath::WaypointPath(const std::vector<Waypoint>& wps,
     const double dpsi = psi[i] - psi[i - 1];
     if (std::abs(dpsi) > M_PI - 1e-6) {
       throw fail(at(i, "at"),
-                 FormatNumber(std::abs(dpsi) * 180.0 / M_PI) + " deg turn",
+                 FormatSignificant(std::abs(dpsi) * 180.0 / M_PI) + " deg turn",
                  "the path reverses at this waypoint: no fillet can join the legs (add a waypoint to one side)");
     }
     if (std::abs(dpsi) < 1e-12) continue;
@@ -175,9 +175,9 @@ WaypointPath::WaypointPath(const std::vector<Waypoint>& wps,
   for (std::size_t k = 0; k < m; ++k) {
     if (tangent[k] + tangent[k + 1] > len[k] + 1e-9) {
       throw fail(at(k + 1, "at"),
-                 FormatNumber(len[k]) + " m from waypoint " + std::to_string(k),
+                 FormatSignificant(len[k]) + " m from waypoint " + std::to_string(k),
                  "turn_radius " + FormatNumber(R) + " m does not fit: the fillets at waypoints " + std::to_string(k) +
-                     " and " + std::to_string(k + 1) + " need " + FormatNumber(tangent[k] + tangent[k + 1]) +
+                     " and " + std::to_string(k + 1) + " need " + FormatSignificant(tangent[k] + tangent[k + 1]) +
                      " m of this leg (lower turn_radius or turn_transition, or move the waypoint)");
     }
   }
@@ -223,7 +223,7 @@ WaypointPath::WaypointPath(const std::vector<Waypoint>& wps,
     const double gamma = std::atan(std::abs(g[k])) * 180.0 / M_PI;
     if (gamma > o.max_path_angle_deg) {
       throw fail(at(k + 1, "at"),
-                 FormatNumber(gamma) + " deg path angle",
+                 FormatSignificant(gamma) + " deg path angle",
                  "leg " + names[k] + " climbs or dives steeper than max_path_angle_deg = " +
                      FormatNumber(o.max_path_angle_deg) + " (move the waypoint further or add one)");
     }
@@ -235,9 +235,9 @@ WaypointPath::WaypointPath(const std::vector<Waypoint>& wps,
     const double need = 0.5 * (window[k] + window[k + 1]);
     if (need > s_mid[k + 1] - s_mid[k] + 1e-9) {
       throw fail(at(k + 1, "at"),
-                 FormatNumber(s_mid[k + 1] - s_mid[k]) + " m leg",
+                 FormatSignificant(s_mid[k + 1] - s_mid[k]) + " m leg",
                  "the joint windows at waypoints " + std::to_string(k) + " and " + std::to_string(k + 1) + " need " +
-                     FormatNumber(need) + " m of leg " + names[k] +
+                     FormatSignificant(need) + " m of leg " + names[k] +
                      " (the fillets, or depth_transition where longer): lower them or move the waypoint");
     }
   }
