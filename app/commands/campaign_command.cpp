@@ -76,6 +76,17 @@ RowsFile OpenRows(const campaign::Campaign& c, const CampaignArgs& a) {
   if (fs::exists(a.out) && !fs::is_directory(a.out)) throw ConfigError("", "--out", a.out, "is a file, not a folder");
   RowsFile r;
   r.path = (fs::path(a.out) / c.name).string() + ".rows.csv";
+  // the rows file is appended to in place (not through io::OutputFile): a link to nothing would be
+  // followed to create a file where it points (io/include/auv/io/files.hpp states the rule)
+  std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(r.path, ec))) {
+    const fs::file_status target = fs::status(r.path, ec);
+    if (ec || !fs::exists(target)) {
+      throw ConfigError("", "--out", r.path,
+                        "is a symbolic link to nothing (its target does not exist, or the links loop): an output "
+                        "is written through a link only to an existing file");
+    }
+  }
   if (fs::exists(r.path) && !fs::is_regular_file(r.path)) {
     throw ConfigError("", "--out", r.path, "exists and is not a regular file");
   }

@@ -120,6 +120,18 @@ TEST(CampaignCliTest, ARowsFileOfAnotherCampaignIsNotResumed) {
   EXPECT_FALSE(fs::exists(d + "/small.json"));
 }
 
+// the rows file is written in place: a link to nothing there is refused, not followed to create a file
+TEST(CampaignCliTest, ARowsFileThatIsALinkToNothingIsRefused) {
+  const std::string d = FreshDir("c_link");
+  fs::create_symlink(d + "/elsewhere.csv", d + "/small.rows.csv");
+  const Result r = RunAuvtune("campaign " + kCampaign + " -q --out " + d);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--out: is a symbolic link to nothing"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::is_symlink(d + "/small.rows.csv"));
+  EXPECT_FALSE(fs::exists(fs::symlink_status(d + "/elsewhere.csv")));
+  EXPECT_FALSE(fs::exists(d + "/small.json"));
+}
+
 }  // namespace
 
 namespace {
