@@ -33,7 +33,8 @@ class Arguments {
  public:
   explicit Arguments(CLI::App* cmd) : cmd_(cmd) {}
   CLI::App* app() const { return cmd_; }
-  /// A positional argument (a file, a name); its current value is shown as the default.
+  /// A positional argument (a file, a name); its current value is shown as the default. Text
+  /// arguments and options given explicitly empty ('') are refused ("must not be empty", exit 2).
   Arguments& Positional(const std::string& name, std::string* value, const std::string& help, bool required = false);
   /// One or more positional arguments (required).
   Arguments& Positionals(const std::string& name, std::vector<std::string>* values, const std::string& help);
@@ -53,6 +54,10 @@ class Arguments {
 Arguments AddSubcommand(CLI::App& app, const std::string& name, const std::string& help);
 /// True when the user chose this subcommand.
 bool Selected(const CLI::App* cmd);
+/// True when `option` ("--seed") was given on the command line of `cmd`, whatever its value: for
+/// options whose default is a value the user could also give (`excite --seed -1`), and options
+/// that have no effect in a mode (`tune --score --resume`).
+bool Given(const CLI::App* cmd, const std::string& option);
 
 /// Prints "label  42 %" on stderr, overwriting the line, when enabled.
 class Progress {

@@ -179,7 +179,7 @@ WaypointPath::FilletPlan WaypointPath::Fillets(const LegPlan& legs, const Waypoi
     if (std::abs(dpsi) > M_PI - 1e-6) {
       throw Violation{i,
                       "at",
-                      FormatNumber(std::abs(dpsi) * 180.0 / M_PI) + " deg turn",
+                      FormatSignificant(std::abs(dpsi) * 180.0 / M_PI) + " deg turn",
                       "the path reverses at this waypoint: no fillet can join the legs (add a waypoint to one side)"};
     }
     if (std::abs(dpsi) < 1e-12) continue;
@@ -209,10 +209,10 @@ WaypointPath::FilletPlan WaypointPath::Fillets(const LegPlan& legs, const Waypoi
     if (f.tangent[k] + f.tangent[k + 1] > legs.len[k] + 1e-9) {
       throw Violation{k + 1,
                       "at",
-                      FormatNumber(legs.len[k]) + " m from waypoint " + std::to_string(k),
+                      FormatSignificant(legs.len[k]) + " m from waypoint " + std::to_string(k),
                       "turn_radius " + FormatNumber(R) + " m does not fit: the fillets at waypoints " +
                           std::to_string(k) + " and " + std::to_string(k + 1) + " need " +
-                          FormatNumber(f.tangent[k] + f.tangent[k + 1]) +
+                          FormatSignificant(f.tangent[k] + f.tangent[k + 1]) +
                           " m of this leg (lower turn_radius or turn_transition, or move the waypoint)"};
     }
   }
@@ -278,7 +278,7 @@ WaypointPath::Vertical WaypointPath::Grades(const std::vector<Waypoint>& wps,
     if (gamma > o.max_path_angle_deg) {
       throw Violation{k + 1,
                       "at",
-                      FormatNumber(gamma) + " deg path angle",
+                      FormatSignificant(gamma) + " deg path angle",
                       "leg " + legs.names[k] + " climbs or dives steeper than max_path_angle_deg = " +
                           FormatNumber(o.max_path_angle_deg) + " (move the waypoint further or add one)"};
     }
@@ -290,9 +290,9 @@ WaypointPath::Vertical WaypointPath::Grades(const std::vector<Waypoint>& wps,
     if (need > s_mid[k + 1] - s_mid[k] + 1e-9) {
       throw Violation{k + 1,
                       "at",
-                      FormatNumber(s_mid[k + 1] - s_mid[k]) + " m leg",
+                      FormatSignificant(s_mid[k + 1] - s_mid[k]) + " m leg",
                       "the joint windows at waypoints " + std::to_string(k) + " and " + std::to_string(k + 1) +
-                          " need " + FormatNumber(need) + " m of leg " + legs.names[k] +
+                          " need " + FormatSignificant(need) + " m of leg " + legs.names[k] +
                           " (the fillets, or depth_transition where longer): lower them or move the waypoint"};
     }
   }

@@ -22,7 +22,7 @@ using nlohmann::json;
 struct BadInput {
   std::string name;                          // test name
   std::string args;                          // {D}: the test folder, {KEEP}: the kept file, {KEEPDIR}: the kept folder
-  std::map<std::string, std::string> files;  // written into {D} first
+  std::map<std::string, std::string> files;  // written into {D} first ("-> TARGET": a symbolic link to TARGET)
   std::string expect;                        // in the one-line message
   std::string file;                          // the file the message names ("" = a flag; {D} substituted)
 };
@@ -194,6 +194,23 @@ void ScenarioCases(std::vector<BadInput>* out) {
       {"mission_path_angle",
        With(kScenario, "/trajectory", Mission({{{"at", {0, 0, 5}}}, {{"at", {20, 0, 25}}}})),
        "/trajectory/waypoints/1/at: leg leg1 climbs or dives steeper than max_path_angle_deg = 20"},
+      // numbers the geometry computes are shown to 6 significant digits, not 17
+      {"mission_fillets_need_short_numbers",
+       With(With(kScenario, "/trajectory", Mission({{{"at", {0, 0, 5}}}, {{"at", {70, 70, 5}}}, {{"at", {140, 0, 5}}}})),
+            "/trajectory/turn_radius",
+            80),
+       "need 100.345 m of this leg (lower turn_radius or turn_transition, or move the waypoint) (got 98.9949 m from "
+       "waypoint 0)"},
+      {"mission_path_angle_short_number",
+       With(kScenario, "/trajectory", Mission({{{"at", {0, 0, 5}}}, {{"at", {30, 10, 17}}}})),
+       "(got 20.7804 deg path angle)"},
+      {"segment_blend_longer_than_turn_short_number",
+       With(kScenario,
+            "/trajectory",
+            {{"segments",
+              {{{"type", "straight"}, {"duration", 10}},
+               {{"type", "turn"}, {"radius", 7}, {"angle_deg", 50}, {"blend", 9}}}}}),
+       "/trajectory/segments/1/blend: must be <= the segment duration 4.07243 (got 9)"},
       {"mission_leg_name_twice",
        With(kScenario,
             "/trajectory",
@@ -776,6 +793,101 @@ void CheckAndPlotCases(std::vector<BadInput>* out) {
                   ""});
 }
 
+// outputs that are not files to replace, outputs over inputs, explicitly empty values, options
+// that would be silently ignored: refused before anything is read or written
+void OutputAndFlagValueCases(std::vector<BadInput>* out) {
+  // a symbolic link to nothing is neither replaced by a file nor followed to create one
+  out->push_back({"run_report_dangling_symlink",
+                  "run table1 --report {D}/r.json --log {KEEP}",
+                  {{"r.json", "-> /nonexistent/x.json"}},
+                  "--report: is a symbolic link to nothing",
+                  ""});
+  out->push_back({"run_log_looping_symlink",
+                  "run table1 --log {D}/loop.csv --report {KEEP}",
+                  {{"loop.csv", "-> loop.csv"}},
+                  "--log: is a symbolic link to nothing",
+                  ""});
+  out->push_back({"excite_out_dangling_symlink",
+                  "excite --out {D}/log.csv --truth {KEEP}",
+                  {{"log.csv", "-> {D}/no/such/log.csv"}},
+                  "--out: is a symbolic link to nothing",
+                  ""});
+  // an output over its own input
+  out->push_back({"rescale_out_is_its_input",
+                  "rescale {KEEP} --to table1 --out {KEEP}",
+                  {},
+                  "--out: is also an input (GAINS)",
+                  ""});
+  // a flag's case: {D}/log.csv is a small log
+  auto flag = [out](const std::string& name, const std::string& args, const std::string& expect) {
+    out->push_back({name, args, {{"log.csv", "t,x\n0,1\n0.01,2\n"}}, expect, ""});
+  };
+  // an explicitly empty value is not "not given": every command's outputs, and names (the inputs
+  // do not exist: without the check nothing would run either, and the message would not name the flag)
+  flag("run_report_empty", "run {D}/none.json --report '' --log {KEEP}", "--report: must not be empty");
+  flag("run_log_empty", "run {D}/none.json --log '' --report {KEEP}", "--log: must not be empty");
+  flag("run_plot_empty", "run {D}/none.json --plot '' --report {KEEP}", "--plot: must not be empty");
+  flag("run_controller_empty", "run {D}/none.json -c '' --report {KEEP}", "--controller: must not be empty");
+  flag("run_scenario_empty", "run '' --report {KEEP}", "scenario: must not be empty");
+  flag("compare_out_empty", "compare {D}/none.json -q --out ''", "--out: must not be empty");
+  flag("tune_out_empty", "tune {D}/none.json -q --out ''", "--out: must not be empty");
+  flag("tune_checkpoint_empty",
+       "tune {D}/none.json -q --checkpoint '' --out {KEEPDIR}",
+       "--checkpoint: must not be empty");
+  flag("tune_resume_empty", "tune {D}/none.json -q --resume '' --out {KEEPDIR}", "--resume: must not be empty");
+  flag("fit_out_empty", "fit {D}/none.csv --out ''", "--out: must not be empty");
+  flag("fit_report_empty", "fit {D}/none.csv --out {KEEP} --report ''", "--report: must not be empty");
+  flag("excite_out_empty", "excite {D}/none.json --out '' --truth {KEEP}", "--out: must not be empty");
+  flag("excite_truth_empty", "excite {D}/none.json --out {KEEP} --truth ''", "--truth: must not be empty");
+  flag("rescale_out_empty", "rescale {D}/none.json --to table1 --out ''", "--out: must not be empty");
+  flag("plot_out_empty", "plot {D}/none.csv --out ''", "--out: must not be empty");
+  flag("plot_name_empty", "plot {D}/none.csv --out {KEEPDIR} --name ''", "--name: must not be empty");
+  flag("check_tolerance_empty",
+       "check {D}/none.json --baseline {D}/none.json --tolerance ''",
+       "--tolerance: must not be empty");
+  flag("bench_out_empty", "bench --bench-exe {D}/none --out ''", "--out: must not be empty");
+  flag("campaign_out_empty", "campaign {D}/none.json --out ''", "--out: must not be empty");
+  flag("evaluate_report_empty",
+       "evaluate {D}/none.json --job {D}/none.json --report '' --md {KEEP}",
+       "--report: must not be empty");
+  flag("evaluate_md_empty",
+       "evaluate {D}/none.json --job {D}/none.json --md '' --report {KEEP}",
+       "--md: must not be empty");
+  flag("evaluate_rows_empty",
+       "evaluate {D}/none.json --scenarios {D}/none.json --rows '' --report {KEEP}",
+       "--rows: must not be empty");
+  // plot: an image name is never made a folder; the stem names files inside --out
+  flag("plot_out_pdf", "plot {D}/log.csv --out {D}/x.pdf", "--out: names a file plot cannot draw");
+  flag("plot_out_pdf_figure_set", "plot {D}/log.csv {D}/log.csv --out {D}/x.PDF", "--out: names a file plot cannot draw");
+  flag("plot_name_escapes_out",
+       "plot {D}/log.csv {D}/log.csv --out {KEEPDIR} --name ../x",
+       "--name: must be a non-empty file stem without slashes");
+  // values that would be taken for "not given", and options without effect in the mode chosen
+  flag("excite_seed_minus_one",
+       "excite {D}/none.json --out {KEEP} --seed -1",
+       "--seed: must be an integer in [0, 2147483647]");
+  flag("campaign_jobs_negative", "campaign {D}/none.json --jobs -1 --out {KEEPDIR}", "--jobs: must be an integer >= 0");
+  flag("tune_score_with_resume",
+       "tune {D}/none.json --score --resume {KEEP} < /dev/null",
+       "--resume: has no effect with --score");
+  flag("tune_score_with_out", "tune {D}/none.json --score --out {KEEPDIR} < /dev/null", "--out: has no effect with --score");
+  flag("tune_score_with_stop_after",
+       "tune {D}/none.json --score --stop-after 3 < /dev/null",
+       "--stop-after: has no effect with --score");
+  // a number beyond a double, in a gains file and on the standard input of `tune --score`: the
+  // reader's rule, never the JSON library's exception text (already so; kept so)
+  out->push_back({"gains_number_overflows",
+                  "run table1 -g {D}/g.json --report {KEEP}",
+                  {{"g.json", R"({"controller": "gappc", "k0_rho1": 1e999})"}},
+                  "/k0_rho1: must be finite (the number overflows a double) (got 1e999)",
+                  "{D}/g.json"});
+  out->push_back({"tune_score_stdin_number_overflows",
+                  "tune {D}/job.json --score < {D}/values.txt",
+                  {{"job.json", TuneJob().dump()}, {"values.txt", "[1e999, 1, 1]\n"}},
+                  "/0: must be finite (the number overflows a double) (got 1e999)",
+                  "stdin line 1"});
+}
+
 void FlagCases(std::vector<BadInput>* out) {
   for (const auto& [name, args, expect] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {"run_log_every_zero", "run table1 --log-every 0 --report {KEEP}", "--log-every: must be an integer >= 1"},
@@ -812,6 +924,7 @@ std::vector<BadInput> Cases() {
   ExciteAndFitCases(&out);
   CheckAndPlotCases(&out);
   FlagCases(&out);
+  OutputAndFlagValueCases(&out);
   return out;
 }
 
@@ -820,7 +933,13 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 TEST_P(BadInputTest, ExitsTwoWithOneLineNamingTheInputAndTouchesNoOutput) {
   const BadInput& c = GetParam();
   const std::string dir = auv::test::TestDir();
-  for (const auto& [name, text] : c.files) std::ofstream(dir + "/" + name) << text;
+  for (const auto& [name, text] : c.files) {
+    if (text.rfind("-> ", 0) == 0) {
+      fs::create_symlink(Substitute(text.substr(3), dir), dir + "/" + name);
+    } else {
+      std::ofstream(dir + "/" + name) << text;
+    }
+  }
   std::ofstream(dir + "/keep.out") << "previous output";
   fs::create_directories(dir + "/keepdir");
   std::ofstream(dir + "/keepdir/previous.txt") << "previous";
@@ -839,6 +958,11 @@ TEST_P(BadInputTest, ExitsTwoWithOneLineNamingTheInputAndTouchesNoOutput) {
   for (const auto& e : fs::directory_iterator(dir)) {
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
   }
+  for (const auto& [name, text] : c.files) {
+    if (text.rfind("-> ", 0) == 0) {
+      EXPECT_TRUE(fs::is_symlink(dir + "/" + name)) << name << " was replaced";
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Battery,
@@ -849,7 +973,8 @@ INSTANTIATE_TEST_SUITE_P(Battery,
 TEST(BadInputBatteryTest, CoversEverySubcommandWithOverAHundredCases) {
   const std::vector<BadInput> cases = Cases();
   EXPECT_GE(cases.size(), 100u);
-  for (const char* sub : {"run ", "compare ", "tune ", "excite ", "fit ", "check ", "plot ", "bench "}) {
+  for (const char* sub : {"run ", "compare ", "tune ", "excite ", "fit ", "check ", "plot ", "bench ", "rescale ",
+                          "campaign ", "evaluate "}) {
     int n = 0;
     for (const BadInput& c : cases) n += c.args.rfind(sub, 0) == 0 ? 1 : 0;
     EXPECT_GT(n, 0) << sub;
