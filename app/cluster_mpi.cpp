@@ -216,7 +216,8 @@ class CampaignBackend final : public eval::Backend {
            const std::function<void(eval::RunRecord&&)>& deliver) override {
     if (g_cluster.root()) {
       if (count < g_cluster.size) {
-        std::cerr << "auvtune: warning: " << g_cluster.size << " ranks for " << count << " runs: some ranks stay idle\n";
+        std::cerr << "auvtune: warning: " << g_cluster.size << " ranks for " << count
+                  << " runs: some ranks stay idle\n";
       }
       Root(first, count, threads, run, deliver);
       return true;

@@ -76,8 +76,8 @@ int main(int argc, char** argv) {
       if (ThisCluster().size > 1 && !spreads) {
         // the other commands run on rank 0 alone
         if (!root) return 0;
-        std::cerr << "auvtune: warning: " << c.app->get_name() << " runs on rank 0 alone (of "
-                  << ThisCluster().size << "); only campaign and tune spread over the ranks\n";
+        std::cerr << "auvtune: warning: " << c.app->get_name() << " runs on rank 0 alone (of " << ThisCluster().size
+                  << "); only campaign and tune spread over the ranks\n";
       }
       return c.run();
     }

@@ -4,7 +4,8 @@
 
 namespace {
 const auv::campaign::Campaign& Small() {
-  static const auv::campaign::Campaign c = auv::campaign::LoadCampaign(AUV_SOURCE_DIR "/tests/data/campaign/small.json");
+  static const auv::campaign::Campaign c =
+      auv::campaign::LoadCampaign(AUV_SOURCE_DIR "/tests/data/campaign/small.json");
   return c;
 }
 }  // namespace

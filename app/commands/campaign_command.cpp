@@ -82,7 +82,9 @@ RowsFile OpenRows(const campaign::Campaign& c, const CampaignArgs& a) {
   if (fs::is_symlink(fs::symlink_status(r.path, ec))) {
     const fs::file_status target = fs::status(r.path, ec);
     if (ec || !fs::exists(target)) {
-      throw ConfigError("", "--out", r.path,
+      throw ConfigError("",
+                        "--out",
+                        r.path,
                         "is a symbolic link to nothing (its target does not exist, or the links loop): an output "
                         "is written through a link only to an existing file");
     }
@@ -149,7 +151,8 @@ int RunCampaignCommand(const CampaignArgs& a) {
   if (show) {
     opt.progress = [&](long done, long total) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double eta = done > first ? el / static_cast<double>(done - first) * static_cast<double>(total - done) : NAN;
+      const double eta =
+          done > first ? el / static_cast<double>(done - first) * static_cast<double>(total - done) : NAN;
       std::fprintf(stderr, "\rcampaign %s: %ld/%ld runs, ETA %s   ", c.name.c_str(), done, total, Eta(eta).c_str());
       std::fflush(stderr);
     };
@@ -178,7 +181,8 @@ int RunCampaignCommand(const CampaignArgs& a) {
     const std::string gnuplot = report::FindGnuplot();
     const std::vector<std::string> errors =
         report::WriteFigures(dir, report::CampaignFigures(c, rows, report::FigureOptions{}), gnuplot);
-    if (gnuplot.empty()) std::cerr << "auvtune: gnuplot not found: wrote the figure data and scripts to " << dir << "\n";
+    if (gnuplot.empty())
+      std::cerr << "auvtune: gnuplot not found: wrote the figure data and scripts to " << dir << "\n";
     for (const std::string& e : errors) std::cerr << "auvtune: error: " << e << "\n";
     failed = static_cast<int>(errors.size());
   }
@@ -200,10 +204,10 @@ int RunCampaignCommand(const CampaignArgs& a) {
 
 Command AddCampaignCommand(CLI::App& app) {
   auto a = std::make_shared<CampaignArgs>();
-  Arguments args = AddSubcommand(
-      app,
-      "campaign",
-      "Run every entry of a campaign on every scenario of its set; stream the rows, then summarise them");
+  Arguments args =
+      AddSubcommand(app,
+                    "campaign",
+                    "Run every entry of a campaign on every scenario of its set; stream the rows, then summarise them");
   args.Positional("campaign", &a->campaign, "Campaign JSON file", true)
       .Option("--out,-o", &a->out, "Output folder for NAME.rows.csv, NAME.json and NAME.md")
       .Option("--jobs,-j", &a->jobs, "Worker threads (0: one per core)")

@@ -33,12 +33,16 @@ int Check(const CheckArgs& a) {
 
 Command AddCheckCommand(CLI::App& app) {
   auto a = std::make_shared<CheckArgs>();
-  Arguments args = AddSubcommand(app, "check",
+  Arguments args = AddSubcommand(app,
+                                 "check",
                                  "Compare a JSON report with a baseline metric by metric; exit 1 on a regression "
                                  "beyond tolerance, 2 on bad input");
   args.Positional("report", &a->report, "JSON report (run, compare, tune or fit)", true)
-      .Option("--baseline,-b", &a->baseline, "Baseline report of the same kind (e.g. results/baselines/table1.json)", true)
-      .Option("--tolerance,-t", &a->tolerance, "Tolerance JSON file (default: relative 1e-6, absolute 1e-9 for every metric)")
+      .Option(
+          "--baseline,-b", &a->baseline, "Baseline report of the same kind (e.g. results/baselines/table1.json)", true)
+      .Option("--tolerance,-t",
+              &a->tolerance,
+              "Tolerance JSON file (default: relative 1e-6, absolute 1e-9 for every metric)")
       .Flag("--all", &a->all, "Also list the unchanged quantities");
   return {args.app(), [a] { return Check(*a); }};
 }

@@ -1,9 +1,8 @@
 #include "commands/command.hpp"
 
-#include <CLI/CLI.hpp>
-
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 
 namespace auv::app {

@@ -7,12 +7,12 @@
 #include <string>
 
 #include "auv/config_io.hpp"
+#include "auv/eval/suite_run.hpp"
 #include "auv/io/files.hpp"
 #include "auv/report/compare_tables.hpp"
-#include "auv/report/paired.hpp"
 #include "auv/report/figures.hpp"
+#include "auv/report/paired.hpp"
 #include "auv/report/run_report.hpp"
-#include "auv/eval/suite_run.hpp"
 #include "commands/command.hpp"
 
 namespace auv::app {
@@ -117,7 +117,9 @@ Command AddCompareCommand(CLI::App& app) {
   args.Positional("suite", &a->suite, "Suite JSON file, or the name of an embedded suite (paper)")
       .Option("--out,-o", &a->out, "Output folder for TABLE.md and TABLE.json")
       .Option("--jobs,-j", &a->jobs, "Worker threads (0: one per core)")
-      .Flag("--figures", &a->figures, "Also write the figures of every table to OUT/figures/ (gnuplot data, scripts and PNGs)");
+      .Flag("--figures",
+            &a->figures,
+            "Also write the figures of every table to OUT/figures/ (gnuplot data, scripts and PNGs)");
   AddProgressFlags(&args, &a->progress, &a->quiet);
   return {args.app(), [a] {
             if (a->jobs < 0) throw ConfigError("", "--jobs", std::to_string(a->jobs), "must be an integer >= 0");

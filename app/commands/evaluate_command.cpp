@@ -81,15 +81,16 @@ int OnJob(const EvaluateArgs& a) {
       g = LoadGains(*job.controller, a.gains[i]);
       MakeController(*job.controller, g, job.training.front().scenario);
     } catch (const ConfigError& e) {
-      throw ConfigError(a.gains[i], e.path(), e.value(), e.rule() + " (gains of the job's controller, " +
-                                                             job.controller->name + ", are scored)");
+      throw ConfigError(a.gains[i],
+                        e.path(),
+                        e.value(),
+                        e.rule() + " (gains of the job's controller, " + job.controller->name + ", are scored)");
     }
     gains.push_back({labels[i], g, a.gains[i]});
   }
   const auto t0 = std::chrono::steady_clock::now();
   const Progress progress("evaluate " + job.name, ShowProgress(a.progress, a.quiet));
-  const std::vector<tuner::ScenarioRun> start_runs =
-      tuner::RunGains(job, *job.start_gains, job.training, a.jobs);
+  const std::vector<tuner::ScenarioRun> start_runs = tuner::RunGains(job, *job.start_gains, job.training, a.jobs);
   const tuner::TuneObjective objective(job, a.jobs, start_runs);
   const std::vector<tuner::GainsEvaluation> evaluations =
       tuner::EvaluateGains(job, objective, start_runs, gains, a.jobs);
@@ -111,8 +112,8 @@ int OnScenarios(const EvaluateArgs& a) {
   const std::vector<std::string> labels = Labels(a.gains);
   io::Json doc = io::Json::Object();
   doc["name"] = io::Json("evaluate");
-  doc["description"] = io::Json("`auvtune evaluate` of " + std::to_string(a.gains.size()) + " gains file(s) on " +
-                                a.scenarios + ".");
+  doc["description"] =
+      io::Json("`auvtune evaluate` of " + std::to_string(a.gains.size()) + " gains file(s) on " + a.scenarios + ".");
   doc["entries"] = io::Json::Array();
   for (std::size_t i = 0; i < a.gains.size(); ++i) {
     const ControllerType& type = ControllerOfGainsFile(a.gains[i]);
@@ -188,7 +189,8 @@ Command AddEvaluateCommand(CLI::App& app) {
                                  "own, or fly them on a scenario set as a campaign does");
   args.Positionals("gains", &a->gains, "Gains JSON files (each names its controller)")
       .Option("--job", &a->job, "Tuning job: score on its training and validation sets, with its objective")
-      .Option("--scenarios", &a->scenarios,
+      .Option("--scenarios",
+              &a->scenarios,
               "Scenario set JSON file (`scenarios` and/or `generated`, as in a campaign): rows and a summary")
       .Option("--report", &a->report, "Write the JSON report here")
       .Option("--md", &a->markdown, "Write the Markdown summary here (it is also printed)")

@@ -16,7 +16,8 @@ namespace auv::app {
 Command AddFieldsCommand(CLI::App& app) {
   Arguments args = AddSubcommand(app, "fields", "Print the reference of every configuration field (Markdown)");
   return {args.app(), [] {
-            std::cout << FieldReferenceMarkdown() << tuner::FieldReferenceMarkdown() << campaign::FieldReferenceMarkdown() << fitter::FieldReferenceMarkdown()
+            std::cout << FieldReferenceMarkdown() << tuner::FieldReferenceMarkdown()
+                      << campaign::FieldReferenceMarkdown() << fitter::FieldReferenceMarkdown()
                       << report::ToleranceFieldReference() << tuner::CheckpointFieldReference();
             return 0;
           }};

@@ -2,8 +2,8 @@
 // errors, verdicts, residuals and a held-out validation; writes a vehicle file and a report.
 
 #include <chrono>
-#include <functional>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -70,8 +70,7 @@ int Run(const FitArgs& a) {
   const bool validate = !a.validate.empty() && !res.failed;
   if (validate) {
     const std::vector<double> actuators = ActuatorEstimates(res);
-    val = PredictLog(
-        LoadIdentLog(a.validate, 2), res.vehicle, opt.window_s, opt.fit_actuators ? &actuators : nullptr);
+    val = PredictLog(LoadIdentLog(a.validate, 2), res.vehicle, opt.window_s, opt.fit_actuators ? &actuators : nullptr);
   }
 
   report::FitReportInputs in;

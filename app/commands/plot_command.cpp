@@ -41,8 +41,10 @@ bool IsImage(const std::string& path) { return EndsWith(path, ".png") || EndsWit
 // a file name of an image or document format (any case): what --out names is then a file, never a folder
 bool LooksLikeImageFile(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (const char* e : {".png", ".svg", ".pdf", ".eps", ".ps", ".jpg", ".jpeg", ".gif", ".bmp", ".tif", ".tiff", ".webp"}) {
+  std::transform(
+      ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* e :
+       {".png", ".svg", ".pdf", ".eps", ".ps", ".jpg", ".jpeg", ".gif", ".bmp", ".tif", ".tiff", ".webp"}) {
     if (ext == e) return true;
   }
   return false;
@@ -129,7 +131,9 @@ int Plot(const PlotArgs& a) {
   // --out is an image (.png, .svg) or a folder: a name of another image format is neither made
   // into that image nor silently made into a folder named like a file
   if (!IsImage(a.out) && LooksLikeImageFile(a.out) && !fs::is_directory(a.out)) {
-    throw ConfigError("", "--out", a.out,
+    throw ConfigError("",
+                      "--out",
+                      a.out,
                       "names a file plot cannot draw: one log is drawn into a .png or .svg file, figure sets into a "
                       "folder");
   }
@@ -148,15 +152,19 @@ int Plot(const PlotArgs& a) {
 
 Command AddPlotCommand(CLI::App& app) {
   auto a = std::make_shared<PlotArgs>();
-  Arguments args = AddSubcommand(app, "plot",
+  Arguments args = AddSubcommand(app,
+                                 "plot",
                                  "Figures (gnuplot) of CSV logs and JSON reports into a folder (--out DIR), or one log "
                                  "into one image (--out FIG.png|.svg)");
-  args.Positionals("inputs", &a->inputs,
+  args.Positionals("inputs",
+                   &a->inputs,
                    "CSV logs (`run --log`; one figure set, one curve per log, labelled by file name) and/or JSON "
                    "reports (tune: convergence; fit: residuals; compare: metrics)")
-      .Option("--out,-o", &a->out,
+      .Option("--out,-o",
+              &a->out,
               "Output folder of the figure set; or FIG.png / FIG.svg for one log (default for one log: LOG.png)")
-      .Option("--columns", &a->columns,
+      .Option("--columns",
+              &a->columns,
               "One log: panels of columns against time, \"a,b;c\" gives two panels (e.g. \"rho1_1,y1_1;xi1_2\")")
       .Option("--title", &a->title, "Figure title")
       .Option("--name", &a->name, "File-name stem of the figure set (default: the input's name)")

@@ -6,11 +6,11 @@
 #include <string>
 
 #include "auv/config_io.hpp"
+#include "auv/eval/suite_run.hpp"
 #include "auv/io/files.hpp"
 #include "auv/log_csv.hpp"
 #include "auv/report/figures.hpp"
 #include "auv/report/run_report.hpp"
-#include "auv/eval/suite_run.hpp"
 #include "commands/command.hpp"
 
 namespace auv::app {
@@ -112,13 +112,16 @@ Command AddRunCommand(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
   Arguments args = AddSubcommand(app, "run", "Simulate one controller on one scenario and print its metrics");
   args.Positional("scenario", &a->scenario, "Scenario JSON file, or the name of an embedded scenario (table1, table2)")
-      .Option("--controller,-c", &a->controller,
+      .Option("--controller,-c",
+              &a->controller,
               "Controller: " + ControllerNameList() + " (default: the one the gains file names, else los_pid)")
       .Option("--gains,-g", &a->gains, "Gains JSON file (default: the controller's built-in gains)")
       .Option("--log", &a->log, "Write the control-rate log as CSV to this file (- for standard output)")
       .Option("--log-every", &a->log_every, "Keep one log row every N control steps (an integer >= 1)")
-      .Option("--plot", &a->plot,
-              "Draw the track, depth, error and inputs (gnuplot) into this .png or .svg file (its .dat and .gp beside it)")
+      .Option(
+          "--plot",
+          &a->plot,
+          "Draw the track, depth, error and inputs (gnuplot) into this .png or .svg file (its .dat and .gp beside it)")
       .Option("--report", &a->report, "Write a JSON report (metrics, scenario, gains, outcome, wall time)");
   AddProgressFlags(&args, &a->progress, &a->quiet);
   return {args.app(), [a] {

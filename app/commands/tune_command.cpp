@@ -91,16 +91,22 @@ int Score(const TuneArgs& a) {
     const io::Json doc = io::ParseJson(line, where);
     const io::JsonView v = doc.view();
     if (!v.is_array() || v.size() != job.parameters.size()) {
-      throw ConfigError(where, "", v.Shown(), "must be an array of " + std::to_string(job.parameters.size()) +
-                                                  " parameter values, in the job's order");
+      throw ConfigError(
+          where,
+          "",
+          v.Shown(),
+          "must be an array of " + std::to_string(job.parameters.size()) + " parameter values, in the job's order");
     }
     std::vector<double> values;
     for (std::size_t i = 0; i < job.parameters.size(); ++i) {
       const TuneParameter& p = job.parameters[i];
       const double x = v[i].is_number() ? v[i].number() : NAN;
       if (!(x >= p.lower && x <= p.upper)) {
-        throw ConfigError(where, "/" + std::to_string(i), v[i].Shown(),
-                          p.name + " must be a number in [" + FormatNumber(p.lower) + ", " + FormatNumber(p.upper) + "]");
+        throw ConfigError(
+            where,
+            "/" + std::to_string(i),
+            v[i].Shown(),
+            p.name + " must be a number in [" + FormatNumber(p.lower) + ", " + FormatNumber(p.upper) + "]");
       }
       values.push_back(x);
     }
@@ -146,10 +152,8 @@ int Tune(const TuneArgs& a) {
   if (cluster.root()) fs::create_directory(a.out);  // everything read and checked: the outputs may go
   const long workers = static_cast<long>(job.training.size()) * job.search.starts;
   if (cluster.root() && cluster.size > workers) {
-    std::fprintf(stderr,
-                 "auvtune: warning: %d ranks for %ld scenarios x starts: some ranks stay idle\n",
-                 cluster.size,
-                 workers);
+    std::fprintf(
+        stderr, "auvtune: warning: %d ranks for %ld scenarios x starts: some ranks stay idle\n", cluster.size, workers);
   }
 
   g_stop = false;
@@ -219,15 +223,19 @@ int Tune(const TuneArgs& a) {
 Command AddTuneCommand(CLI::App& app) {
   auto a = std::make_shared<TuneArgs>();
   Arguments args = AddSubcommand(
-      app, "tune", "Search a controller's gains for a tuning job (configs/tune/*.json) with NLopt; checkpoints and resume");
+      app,
+      "tune",
+      "Search a controller's gains for a tuning job (configs/tune/*.json) with NLopt; checkpoints and resume");
   args.Positional("job", &a->job, "Tuning job JSON file", true)
       .Option("--out,-o", &a->out, "Output folder for JOB.gains.json, JOB.report.json, JOB.md")
       .Option("--jobs,-j", &a->jobs, "Worker threads for the scenarios of an evaluation (0: one per core)")
       .Option("--resume", &a->resume, "Continue from a checkpoint of the same job (replays its evaluations)")
       .Option("--checkpoint", &a->checkpoint, "Checkpoint file (default: OUT/JOB.checkpoint.json)")
-      .Option("--stop-after", &a->stop_after,
+      .Option("--stop-after",
+              &a->stop_after,
               "Stop as if interrupted after N new evaluations (writes the checkpoint; 0: before the first; -1: never)")
-      .Flag("--score", &a->score,
+      .Flag("--score",
+            &a->score,
             "Search nothing: score parameter values read from stdin (a JSON array per line, the job's parameters in "
             "order) exactly as the search does, one JSON line each on stdout (for external optimizers)");
   AddProgressFlags(&args, &a->progress, &a->quiet);
@@ -237,8 +245,11 @@ Command AddTuneCommand(CLI::App& app) {
               // --score searches nothing and writes only to standard output: a search's options would be ignored
               for (const char* option : {"--out", "--resume", "--checkpoint", "--stop-after"}) {
                 if (Given(cmd, option)) {
-                  throw ConfigError("", option, "", "has no effect with --score (it searches nothing and writes only "
-                                                    "to standard output): leave it out");
+                  throw ConfigError("",
+                                    option,
+                                    "",
+                                    "has no effect with --score (it searches nothing and writes only "
+                                    "to standard output): leave it out");
                 }
               }
             }

@@ -13,8 +13,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // a uniform index in [0, n) from 64 random bits (Lemire's multiply-shift; the bias is below 2^-40
 // for any n a campaign has)
+__extension__ typedef unsigned __int128 U128;  // GCC and clang; __extension__: not ISO C++, said so
 std::size_t Index(Rng* rng, std::size_t n) {
-  return static_cast<std::size_t>((static_cast<unsigned __int128>(rng->Next()) * n) >> 64);
+  return static_cast<std::size_t>((static_cast<U128>(rng->Next()) * n) >> 64);
 }
 
 // the percentile interval of bootstrap replicates around `value`
@@ -193,8 +194,8 @@ double NormalQuantile(double q) {
 double BetaCdf(double x, double a, double b) {
   if (!(x > 0.0)) return 0.0;
   if (!(x < 1.0)) return 1.0;
-  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) +
-                                b * std::log1p(-x));
+  const double front =
+      std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x));
   if (x < (a + 1.0) / (a + b + 2.0)) return front * BetaFraction(x, a, b) / a;
   return 1.0 - front * BetaFraction(1.0 - x, b, a) / b;  // the symmetry I_x(a, b) = 1 - I_{1-x}(b, a)
 }

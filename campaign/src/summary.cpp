@@ -40,8 +40,8 @@ CampaignSummary Summarize(const Campaign& c, const std::vector<Row>& rows) {
     s.entries.push_back(es);
   }
   for (std::size_t a = 0; a < n_e; ++a) {
-    for (std::size_t b = a + 1; b < n_e; ++b) s.pairs.push_back(PairSummary{c.entries[a].label, c.entries[b].label,
-                                                                            std::vector<PairedSummary>(n_m)});
+    for (std::size_t b = a + 1; b < n_e; ++b)
+      s.pairs.push_back(PairSummary{c.entries[a].label, c.entries[b].label, std::vector<PairedSummary>(n_m)});
   }
   // the bootstrap of every (entry, metric) and (pair, metric) on the cores, each into its own slot
   std::vector<std::pair<std::size_t, std::size_t>> pair_index;

@@ -142,7 +142,8 @@ NominalModel NominalOf(const NominalModelFile& file, JsonView v, const Location&
   NominalModel nm;
   nm.factor = file.factor;
   if (const JsonView vv = v.member("vehicle"); vv.exists()) {
-    if (v.member("factor").exists()) throw at.At("vehicle").Error(vv.Shown(), "give either factor or vehicle, not both");
+    if (v.member("factor").exists())
+      throw at.At("vehicle").Error(vv.Shown(), "give either factor or vehicle, not both");
     nm.explicit_vehicle = true;
     nm.vehicle = file.vehicle.params;
   }
@@ -155,7 +156,6 @@ void CheckNominal(JsonView v, const Location& at) {
     throw at.At("vehicle").Error(v.member("vehicle").Shown(), "give either factor or vehicle, not both");
   }
 }
-
 
 // a part's own rules (Validate), located at its path
 template <class F>
@@ -278,11 +278,8 @@ SuiteController ResolveSuiteController(const SuiteControllerFile& f,
 }
 
 // one table of a suite, resolved: its scenario read, its values and claims checked against the labels
-SuiteScenario ResolveSuiteScenario(const SuiteScenarioFile& f,
-                                   JsonView v,
-                                   const Source& src,
-                                   const Suite& suite,
-                                   const Location& at) {
+SuiteScenario ResolveSuiteScenario(
+    const SuiteScenarioFile& f, JsonView v, const Source& src, const Suite& suite, const Location& at) {
   SuiteScenario s;
   s.table = f.table;
   if (!IsFileStem(s.table)) {
@@ -331,8 +328,10 @@ std::vector<std::string> LabelsIn(JsonView doc) {
   const JsonView cs = doc.member("controllers");
   for (std::size_t i = 0; cs.is_array() && i < cs.size(); ++i) {
     const JsonView l = cs[i].member("label"), n = cs[i].member("name");
-    if (l.is_string()) labels.push_back(l.string());
-    else if (n.is_string()) labels.push_back(n.string());
+    if (l.is_string())
+      labels.push_back(l.string());
+    else if (n.is_string())
+      labels.push_back(n.string());
   }
   return labels;
 }
@@ -347,8 +346,12 @@ Suite ParseSuiteSource(const Source& src) {
     if (!paper.is_object()) continue;
     for (const auto& [label, row] : paper.members()) {
       if (std::find(labels.begin(), labels.end(), label) == labels.end()) {
-        throw src.Root().At("scenarios").At(i).At("paper").At(label).Error(
-            "\"" + label + "\"", "must name a controller label of this suite");
+        throw src.Root()
+            .At("scenarios")
+            .At(i)
+            .At("paper")
+            .At(label)
+            .Error("\"" + label + "\"", "must name a controller label of this suite");
       }
     }
   }
@@ -370,8 +373,7 @@ Suite ParseSuiteSource(const Source& src) {
   if (file.controllers.empty()) throw r.Error("controllers", "[]", "must be a non-empty array");
   for (std::size_t i = 0; i < file.controllers.size(); ++i) {
     const Location at = src.Root().At("controllers").At(i);
-    const SuiteController c =
-        ResolveSuiteController(file.controllers[i], doc.view().member("controllers")[i], src, at);
+    const SuiteController c = ResolveSuiteController(file.controllers[i], doc.view().member("controllers")[i], src, at);
     if (FindLabel(suite, c.label)) {
       throw at.At(c.label == c.name ? "name" : "label")
           .Error("\"" + c.label + "\"", "controller listed twice in the suite (give each entry its own label)");

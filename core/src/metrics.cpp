@@ -66,8 +66,11 @@ void CheckTrackLegs(const MetricsConfig& config, const std::vector<Leg>& legs) {
       known += (known.empty() ? "" : ", ") + l.name;
     }
     if (!found) {
-      throw ConfigError(
-          "", "/track_legs/" + std::to_string(i), "\"" + name + "\"", "names no leg; the legs are: " + known, "metrics");
+      throw ConfigError("",
+                        "/track_legs/" + std::to_string(i),
+                        "\"" + name + "\"",
+                        "names no leg; the legs are: " + known,
+                        "metrics");
     }
   }
 }
@@ -94,9 +97,9 @@ MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config, const std::v
     return;
   }
   for (const Leg& l : legs_) {
-    const bool chosen = config_.track_legs.empty() ||
-                        std::find(config_.track_legs.begin(), config_.track_legs.end(), l.name) !=
-                            config_.track_legs.end();
+    const bool chosen =
+        config_.track_legs.empty() ||
+        std::find(config_.track_legs.begin(), config_.track_legs.end(), l.name) != config_.track_legs.end();
     if (!chosen) continue;
     const double a = std::max(lo, config_.track_straight_only ? l.straight_t0 : l.t0);
     const double b = std::min(hi, config_.track_straight_only ? l.straight_t1 : l.t1);

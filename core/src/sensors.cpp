@@ -77,7 +77,8 @@ Sensors::ChannelError Sensors::ErrorOf(const ChannelNoise& n, double scale) {
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
-inline double Sensors::Error(const ChannelError& c) {
+inline double
+Sensors::Error(const ChannelError& c) {
   if (!c.active) return 0.0;
   double out = c.bias + c.sigma * rng_.Normal();
   if (c.outlier_rate > 0.0 && rng_.Uniform01() < c.outlier_rate) out += rng_.Uniform01() < 0.5 ? -c.outlier : c.outlier;

@@ -40,9 +40,9 @@ struct ResidualSettings {
   FitOptions::Loss loss{FitOptions::Loss::kNone};
   double scale{1.0};  // robust-loss scale (in residual units, i.e. sigmas)
   double pitch_munk_sign{1.0};
-  FitLayout layout;          // which parameters the block holds
-  double m_xg{0};            // kg m, the initial vehicle's m x_G (extended model)
-  double restoring_x{0};     // N m, its x_G W - x_B B (extended model)
+  FitLayout layout;       // which parameters the block holds
+  double m_xg{0};         // kg m, the initial vehicle's m x_G (extended model)
+  double restoring_x{0};  // N m, its x_G W - x_B B (extended model)
 };
 
 // the Ceres block: [m11, m22 - m11, m33 - m11, m55, m66, Xu, Xuu, Yv, Yvv, Zw, Zww, Mq, Mqq, Nr, Nrr, restoring,
@@ -522,7 +522,9 @@ namespace {
 
 // the fixed-parameter mask (layout order), after checking the options and that every log holds a
 // window (and, to fit the actuators, the commanded input)
-std::vector<bool> CheckInputs(const std::vector<IdentLog>& logs, const VehicleParams& initial, const FitOptions& options) {
+std::vector<bool> CheckInputs(const std::vector<IdentLog>& logs,
+                              const VehicleParams& initial,
+                              const FitOptions& options) {
   options.Validate();
   initial.Validate();
   if (logs.empty()) throw ConfigError("", "", "", "fit: no logs given");
@@ -575,7 +577,10 @@ ResidualSettings SettingsOf(const VehicleParams& initial, const FitOptions& opti
 
 // the window's cost with the model block's size known at compile time (autodiff)
 template <int NP>
-const ceres::CostFunction* AddWindow(Window* w, const ResidualSettings& settings, double* block, ceres::Problem* problem) {
+const ceres::CostFunction* AddWindow(Window* w,
+                                     const ResidualSettings& settings,
+                                     double* block,
+                                     ceres::Problem* problem) {
   WindowResidual<NP>* functor = NewResidual<NP>(*w, &settings);
   auto* cost = new ceres::AutoDiffCostFunction<WindowResidual<NP>, ceres::DYNAMIC, NP, kStartSize>(
       functor, functor->num_residuals());
@@ -644,7 +649,6 @@ ceres::Solver::Options SolverOptions(const FitOptions& options,
   }
   return sopt;
 }
-
 
 // the covariance of the model block (window states marginalised), unscaled; rank-deficient
 // problems fall back to the pseudo-inverse of the reduced information matrix
@@ -769,7 +773,6 @@ class QuietSolver {
   int previous_;
 };
 
-
 // a fit that failed: the parameters are reported "not estimated" (no standard error, no
 // correlation, no residual), so nothing looks usable
 FitResult FailedFit(const std::vector<double>& init_phys,
@@ -804,11 +807,12 @@ FitResult FailedFit(const std::vector<double>& init_phys,
 void CheckLogsHoldTheInputs(const std::vector<IdentLog>& logs, const FitOptions& options) {
   for (const IdentLog& log : logs) {
     if (options.fit_actuators && log.tau_cmd.empty()) {
-      throw ConfigError(log.name,
-                        "row header, column tau_cmd1",
-                        "",
-                        "fit_actuators needs the commanded input (columns tau_cmd1..3, as `auvtune run --log` writes them "
-                        "with actuators on) beside the applied tau1..3");
+      throw ConfigError(
+          log.name,
+          "row header, column tau_cmd1",
+          "",
+          "fit_actuators needs the commanded input (columns tau_cmd1..3, as `auvtune run --log` writes them "
+          "with actuators on) beside the applied tau1..3");
     }
   }
 }
@@ -838,12 +842,16 @@ FitResult FitVehicle(const std::vector<IdentLog>& logs,
 
   // equation-error pass, then the output-error problem
   const std::vector<double> init_phys = FitVector(initial, layout, options.initial_time_constant_s);
-  const std::vector<double> ee_phys =
-      options.equation_error_init
-          ? internal::EquationErrorEstimate(
-                logs, init_phys, fixed, layout, settings.pitch_munk_sign, settings.m_xg, settings.restoring_x,
-                options.window_s)
-          : init_phys;
+  const std::vector<double> ee_phys = options.equation_error_init
+                                          ? internal::EquationErrorEstimate(logs,
+                                                                            init_phys,
+                                                                            fixed,
+                                                                            layout,
+                                                                            settings.pitch_munk_sign,
+                                                                            settings.m_xg,
+                                                                            settings.restoring_x,
+                                                                            options.window_s)
+                                          : init_phys;
   std::vector<double> block = ToBlock(ee_phys);
   ceres::Problem problem;
   std::vector<const ceres::CostFunction*> costs;

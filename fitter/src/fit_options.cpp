@@ -35,8 +35,22 @@ namespace {
 
 // the extended terms of a vehicle, kExtendedFitParamNames order
 std::array<double*, kNumExtendedFitParams> ExtendedTerms(VehicleParams* p) {
-  return {&p->Yrdot, &p->Nvdot, &p->Zqdot, &p->Mwdot, &p->Yr, &p->Nv, &p->Zq, &p->Mw,
-          &p->Yuv, &p->Yur, &p->Zuw, &p->Zuq, &p->Muw, &p->Muq, &p->Nuv, &p->Nur};
+  return {&p->Yrdot,
+          &p->Nvdot,
+          &p->Zqdot,
+          &p->Mwdot,
+          &p->Yr,
+          &p->Nv,
+          &p->Zq,
+          &p->Mw,
+          &p->Yuv,
+          &p->Yur,
+          &p->Zuw,
+          &p->Zuq,
+          &p->Muw,
+          &p->Muq,
+          &p->Nuv,
+          &p->Nur};
 }
 
 }  // namespace
@@ -99,11 +113,10 @@ void FitOptions::Validate() const {
     if (std::find(fitted.begin(), fitted.end(), fixed[i]) == fitted.end()) {
       std::string names;
       for (const std::string& n : fitted) names += (names.empty() ? "" : ", ") + n;
-      const bool elsewhere =
-          std::find(kExtendedFitParamNames.begin(), kExtendedFitParamNames.end(), fixed[i]) !=
-              kExtendedFitParamNames.end() ||
-          std::find(kActuatorFitParamNames.begin(), kActuatorFitParamNames.end(), fixed[i]) !=
-              kActuatorFitParamNames.end();
+      const bool elsewhere = std::find(kExtendedFitParamNames.begin(), kExtendedFitParamNames.end(), fixed[i]) !=
+                                 kExtendedFitParamNames.end() ||
+                             std::find(kActuatorFitParamNames.begin(), kActuatorFitParamNames.end(), fixed[i]) !=
+                                 kActuatorFitParamNames.end();
       throw ConfigError("",
                         "/fixed/" + std::to_string(i),
                         "\"" + fixed[i] + "\"",

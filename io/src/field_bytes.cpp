@@ -36,9 +36,7 @@ class ByteWriter final : public FieldVisitor {
   void Enumeration(const FieldInfo&, int* index, const char* const*, int) override {
     Put(static_cast<std::int32_t>(*index));
   }
-  void Nested(const FieldInfo&, const char*, const std::function<void(FieldVisitor&)>& visit) override {
-    visit(*this);
-  }
+  void Nested(const FieldInfo&, const char*, const std::function<void(FieldVisitor&)>& visit) override { visit(*this); }
   void List(const FieldInfo&, const char*, const ListAccess& list) override {
     const std::size_t n = list.size();
     Put<std::uint64_t>(n);
@@ -98,9 +96,7 @@ class ByteReader final : public FieldVisitor {
     if (i < 0 || i >= n) throw std::runtime_error("field bytes: a choice out of range");
     *index = i;
   }
-  void Nested(const FieldInfo&, const char*, const std::function<void(FieldVisitor&)>& visit) override {
-    visit(*this);
-  }
+  void Nested(const FieldInfo&, const char*, const std::function<void(FieldVisitor&)>& visit) override { visit(*this); }
   void List(const FieldInfo&, const char*, const ListAccess& list) override {
     const std::size_t n = Count(1);
     list.resize(n);
@@ -126,7 +122,8 @@ class ByteReader final : public FieldVisitor {
   // a length whose elements (at least `element` bytes each) fit in what is left
   std::size_t Count(std::size_t element) {
     const auto n = Take<std::uint64_t>();
-    if (n > static_cast<std::uint64_t>(end_ - *p_) / element) throw std::runtime_error("field bytes: a length too long");
+    if (n > static_cast<std::uint64_t>(end_ - *p_) / element)
+      throw std::runtime_error("field bytes: a length too long");
     return static_cast<std::size_t>(n);
   }
   std::string Text() {

@@ -120,11 +120,12 @@ Quantities Extract(JsonView j, const std::string& file) {
       }
     }
   } else {
-    throw ConfigError(file,
-                      "/report",
-                      "\"" + kind + "\"",
-                      "check compares run, compare, tune, evaluate, fit and campaign reports; bench timings depend on the "
-                      "machine");
+    throw ConfigError(
+        file,
+        "/report",
+        "\"" + kind + "\"",
+        "check compares run, compare, tune, evaluate, fit and campaign reports; bench timings depend on the "
+        "machine");
   }
   return q;
 }

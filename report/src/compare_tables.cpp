@@ -210,7 +210,8 @@ Json TableJson(const Suite& suite, const eval::TableResult& table, const eval::C
   Json j = Json::Object();
   // the resolved configuration: the scenario and every controller with its effective gains
   std::string resolved = ScenarioJson(ss.scenario).Dump();
-  for (const eval::LabelledRun& r : table.runs) resolved += r.controller->name + GainsJson(*r.controller, *r.gains).Dump();
+  for (const eval::LabelledRun& r : table.runs)
+    resolved += r.controller->name + GainsJson(*r.controller, *r.gains).Dump();
   StampReport("compare", resolved, all.wall_time_s, &j);
   j["suite"] = Json(suite.name);
   j["suite_source"] = Json(suite.source);

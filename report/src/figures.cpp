@@ -158,9 +158,8 @@ class DataColumns {
 };
 
 // the columns of a run's data file
-const DataColumns kRunData = {"t",     "x",         "y",       "z",        "x_d",  "y_d", "z_d",
-                              "ex",    "ey",        "ez",      "err_norm", "u",    "v",   "w",
-                              "speed", "theta_deg", "psi_deg", "tau1",     "tau2", "tau3"};
+const DataColumns kRunData = {"t",        "x", "y", "z", "x_d",   "y_d",       "z_d",     "ex",   "ey",   "ez",
+                              "err_norm", "u", "v", "w", "speed", "theta_deg", "psi_deg", "tau1", "tau2", "tau3"};
 std::string Col(const std::string& name) { return kRunData[name]; }
 // a tune report's convergence, a fit report's residuals, a comparison table's metrics
 const DataColumns kConvergence = {"evaluation", "best_objective", "objective"};
@@ -498,9 +497,10 @@ FigureSet ConvergenceFigure(JsonView j, const std::string& stem, const FigureOpt
     s.body += EmptyPanel("no evaluation");
   } else {
     if (positive) s.body += "set logscale y\n";
-    s.body += "plot " + Quote(stem + "_convergence.dat") +
-              " using 1:" + kConvergence["objective"] + " with points pt 7 ps 0.5 lc rgb '#999999' title 'objective', " +
-              "'' using 1:" + kConvergence["best_objective"] + " with steps lw 2 lc rgb '#1f77b4' title 'best so far'\n";
+    s.body += "plot " + Quote(stem + "_convergence.dat") + " using 1:" + kConvergence["objective"] +
+              " with points pt 7 ps 0.5 lc rgb '#999999' title 'objective', " +
+              "'' using 1:" + kConvergence["best_objective"] +
+              " with steps lw 2 lc rgb '#1f77b4' title 'best so far'\n";
   }
   AddScript(s, o, &set);
   return set;
@@ -532,7 +532,8 @@ FigureSet ResidualFigure(JsonView j, const std::string& stem, const FigureOption
     if (positive) s.body += "set logscale y\n";
     s.body += "plot " + Quote(stem + "_residuals.dat") + " using " + kResiduals["residual_rms"] + ":xtic(" +
               kResiduals["channel"] + ") title 'training residual'";
-    if (val.exists()) s.body += ", '' using " + kResiduals["prediction_error_rms"] + " title 'validation prediction error'";
+    if (val.exists())
+      s.body += ", '' using " + kResiduals["prediction_error_rms"] + " title 'validation prediction error'";
     s.body += "\n";
   }
   AddScript(s, o, &set);

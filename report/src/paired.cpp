@@ -79,13 +79,12 @@ Json PairedJson(const std::string& suite, const eval::CompareResult& result) {
   for (const PairedComparison& pc : PairedComparisons(result)) {
     Json metrics = Json::Object();
     for (const PairedMetric& pm : pc.metrics) {
-      metrics[pm.metric] = Json::Object({{"scenarios", Json(pm.scenarios)},
-                                         {"a_better", Json(pm.a_better)},
-                                         {"b_better", Json(pm.b_better)},
-                                         {"ties", Json(pm.ties)},
-                                         {"median_difference",
-                                          std::isfinite(pm.median_difference) ? Json(pm.median_difference)
-                                                                              : Json(nullptr)}});
+      metrics[pm.metric] = Json::Object(
+          {{"scenarios", Json(pm.scenarios)},
+           {"a_better", Json(pm.a_better)},
+           {"b_better", Json(pm.b_better)},
+           {"ties", Json(pm.ties)},
+           {"median_difference", std::isfinite(pm.median_difference) ? Json(pm.median_difference) : Json(nullptr)}});
     }
     j["pairs"].Push(Json::Object({{"a", Json(pc.a)}, {"b", Json(pc.b)}, {"metrics", metrics}}));
   }
@@ -93,8 +92,8 @@ Json PairedJson(const std::string& suite, const eval::CompareResult& result) {
 }
 
 std::string PairedMarkdown(const std::string& suite, const eval::CompareResult& result) {
-  std::string md = "# Suite " + suite + ": paired comparison over its " + std::to_string(result.tables.size()) +
-                   " scenarios\n\n";
+  std::string md =
+      "# Suite " + suite + ": paired comparison over its " + std::to_string(result.tables.size()) + " scenarios\n\n";
   md +=
       "For each pair of labels A and B and each metric: the scenarios where both have a value, on how many A is "
       "lower (every metric is lower-is-better), on how many B is, and the median of the paired differences A - B "

@@ -334,7 +334,8 @@ std::string EvaluateMarkdown(const TuneJob& job, const std::vector<GainsEvaluati
   md << "|---|---:|---:|---:|---:|---|\n";
   const auto largest = [](const tuner::PointValue& v) {
     double m = 0;
-    for (std::size_t i = 0; i < v.constraints.size(); ++i) m = i == 0 ? v.constraints[i] : std::max(m, v.constraints[i]);
+    for (std::size_t i = 0; i < v.constraints.size(); ++i)
+      m = i == 0 ? v.constraints[i] : std::max(m, v.constraints[i]);
     return m;
   };
   for (const GainsEvaluation& e : evaluations) {
@@ -349,8 +350,9 @@ std::string EvaluateMarkdown(const TuneJob& job, const std::vector<GainsEvaluati
     for (const ScenarioRun& r : e.validation) {
       if (!r.completed()) diverged += (diverged.empty() ? "" : ", ") + r.scenario;
     }
-    md << FormatSignificant(e.validation_value.objective, 4) << " | " << FormatSignificant(largest(e.validation_value), 3)
-       << " | " << (diverged.empty() ? "none" : diverged) << " of " << e.validation.size() << " |\n";
+    md << FormatSignificant(e.validation_value.objective, 4) << " | "
+       << FormatSignificant(largest(e.validation_value), 3) << " | " << (diverged.empty() ? "none" : diverged) << " of "
+       << e.validation.size() << " |\n";
   }
   return md.str();
 }

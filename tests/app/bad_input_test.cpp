@@ -196,9 +196,10 @@ void ScenarioCases(std::vector<BadInput>* out) {
        "/trajectory/waypoints/1/at: leg leg1 climbs or dives steeper than max_path_angle_deg = 20"},
       // numbers the geometry computes are shown to 6 significant digits, not 17
       {"mission_fillets_need_short_numbers",
-       With(With(kScenario, "/trajectory", Mission({{{"at", {0, 0, 5}}}, {{"at", {70, 70, 5}}}, {{"at", {140, 0, 5}}}})),
-            "/trajectory/turn_radius",
-            80),
+       With(
+           With(kScenario, "/trajectory", Mission({{{"at", {0, 0, 5}}}, {{"at", {70, 70, 5}}}, {{"at", {140, 0, 5}}}})),
+           "/trajectory/turn_radius",
+           80),
        "need 100.345 m of this leg (lower turn_radius or turn_transition, or move the waypoint) (got 98.9949 m from "
        "waypoint 0)"},
       {"mission_path_angle_short_number",
@@ -220,9 +221,7 @@ void ScenarioCases(std::vector<BadInput>* out) {
        With(kScenario, "/trajectory", Without(Mission(kSquare), "/end")),
        "/trajectory/end: a waypoint mission must say how it ends: hold | loiter | stop"},
       {"mission_and_segments",
-       With(kScenario,
-            "/trajectory",
-            With(Mission(kSquare), "/segments", {{{"type", "straight"}, {"duration", 10}}})),
+       With(kScenario, "/trajectory", With(Mission(kSquare), "/segments", {{{"type", "straight"}, {"duration", 10}}})),
        "/trajectory/segments: give either segments or a waypoint mission"},
       {"mission_survey_without_lines",
        With(kScenario, "/trajectory", {{"survey", {{"corner", {0, 0, 5}}}}, {"end", "hold"}}),
@@ -490,7 +489,9 @@ void TuneCases(std::vector<BadInput>* out) {
       {"search_share", With(job, "/search/global_share", 0), "/search/global_share: must be finite and in (0, 1]"},
       {"search_starts", With(job, "/search/starts", 5000), "/search/starts: must be an integer in [1, 1000]"},
       {"search_unknown", With(job, "/search/max_evals", 10), "/search/max_evals: unknown field"},
-      {"search_start_points", With(job, "/search/start_points", "sobol"), "/search/start_points: must be \"random\" or \"lds\""},
+      {"search_start_points",
+       With(job, "/search/start_points", "sobol"),
+       "/search/start_points: must be \"random\" or \"lds\""},
       {"search_abandon", With(job, "/search/abandon_after", -2), "/search/abandon_after: must be an integer in [-1, "},
       {"training_empty", With(job, "/training", json::object()), "/training: is an empty scenario set"},
       {"training_missing_file",
@@ -655,7 +656,8 @@ void ExciteAndFitCases(std::vector<BadInput>* out) {
       {"iterations_fraction", R"({"max_iterations": 2.5})", "/max_iterations: must be an integer"},
       {"model_unknown", R"({"model": "full"})", "/model: must be one of"},
       {"fixed_extended_term_of_paper_model", R"({"fixed": ["Yuv"]})", "fitted only with model \"extended\""},
-      {"time_constant_zero", R"({"fit_actuators": true, "initial_time_constant_s": 0})",
+      {"time_constant_zero",
+       R"({"fit_actuators": true, "initial_time_constant_s": 0})",
        "/initial_time_constant_s: must be finite and > 0"},
   };
   for (const E& c : fit) {
@@ -858,7 +860,9 @@ void OutputAndFlagValueCases(std::vector<BadInput>* out) {
        "--rows: must not be empty");
   // plot: an image name is never made a folder; the stem names files inside --out
   flag("plot_out_pdf", "plot {D}/log.csv --out {D}/x.pdf", "--out: names a file plot cannot draw");
-  flag("plot_out_pdf_figure_set", "plot {D}/log.csv {D}/log.csv --out {D}/x.PDF", "--out: names a file plot cannot draw");
+  flag("plot_out_pdf_figure_set",
+       "plot {D}/log.csv {D}/log.csv --out {D}/x.PDF",
+       "--out: names a file plot cannot draw");
   flag("plot_name_escapes_out",
        "plot {D}/log.csv {D}/log.csv --out {KEEPDIR} --name ../x",
        "--name: must be a non-empty file stem without slashes");
@@ -870,7 +874,9 @@ void OutputAndFlagValueCases(std::vector<BadInput>* out) {
   flag("tune_score_with_resume",
        "tune {D}/none.json --score --resume {KEEP} < /dev/null",
        "--resume: has no effect with --score");
-  flag("tune_score_with_out", "tune {D}/none.json --score --out {KEEPDIR} < /dev/null", "--out: has no effect with --score");
+  flag("tune_score_with_out",
+       "tune {D}/none.json --score --out {KEEPDIR} < /dev/null",
+       "--out: has no effect with --score");
   flag("tune_score_with_stop_after",
        "tune {D}/none.json --score --stop-after 3 < /dev/null",
        "--stop-after: has no effect with --score");
@@ -973,8 +979,17 @@ INSTANTIATE_TEST_SUITE_P(Battery,
 TEST(BadInputBatteryTest, CoversEverySubcommandWithOverAHundredCases) {
   const std::vector<BadInput> cases = Cases();
   EXPECT_GE(cases.size(), 100u);
-  for (const char* sub : {"run ", "compare ", "tune ", "excite ", "fit ", "check ", "plot ", "bench ", "rescale ",
-                          "campaign ", "evaluate "}) {
+  for (const char* sub : {"run ",
+                          "compare ",
+                          "tune ",
+                          "excite ",
+                          "fit ",
+                          "check ",
+                          "plot ",
+                          "bench ",
+                          "rescale ",
+                          "campaign ",
+                          "evaluate "}) {
     int n = 0;
     for (const BadInput& c : cases) n += c.args.rfind(sub, 0) == 0 ? 1 : 0;
     EXPECT_GT(n, 0) << sub;

@@ -51,7 +51,6 @@ inline std::string Slurp(const std::string& path) {
   return ss.str();
 }
 
-
 // `mpiexec` as the MPI tests run it, up to "-np ": as root (OpenMPI needs both variables), more
 // ranks than cores allowed, its session files in the test's own folder (OpenMPI puts them under
 // TMPDIR). OpenMPI unloads its plugins in MPI_Finalize and leaves allocations behind that

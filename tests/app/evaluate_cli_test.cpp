@@ -56,8 +56,8 @@ TEST(EvaluateCliTest, ScoresGainsOnAJobExactlyAsTuneScoresItsTunedGains) {
 }
 
 // the cells of a rows file from the outcome on, by (scenario, controller of the entry label)
-std::map<std::pair<std::string, std::string>, std::string> RowsByScenario(const std::string& text,
-                                                                          const std::map<std::string, std::string>& controller_of) {
+std::map<std::pair<std::string, std::string>, std::string> RowsByScenario(
+    const std::string& text, const std::map<std::string, std::string>& controller_of) {
   std::map<std::pair<std::string, std::string>, std::string> out;
   const std::vector<std::string> lines = Lines(text);
   for (std::size_t i = 2; i < lines.size(); ++i) {

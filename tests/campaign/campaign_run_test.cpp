@@ -64,8 +64,8 @@ TEST(CampaignRunTest, TheRowsFileReadsBackBitForBit) {
     EXPECT_EQ(back[i].outcome, rows[i].outcome);
     EXPECT_TRUE(SameBits(back[i].t_end, rows[i].t_end));
     for (const MetricInfo& m : MetricTable()) {
-      EXPECT_TRUE(SameBits(m.Of(back[i].metrics), m.Of(rows[i].metrics)) || (std::isnan(m.Of(back[i].metrics)) &&
-                                                                             std::isnan(m.Of(rows[i].metrics))))
+      EXPECT_TRUE(SameBits(m.Of(back[i].metrics), m.Of(rows[i].metrics)) ||
+                  (std::isnan(m.Of(back[i].metrics)) && std::isnan(m.Of(rows[i].metrics))))
           << m.name << " of row " << i;
     }
   }
@@ -83,8 +83,7 @@ TEST(CampaignRunTest, ARowOfAnotherCampaignOrOutOfPlaceIsRefused) {
   const std::string preamble = RowsPreamble(c);
   std::size_t valid = 0;
   // rows 0 and 2: row 1 is missing
-  EXPECT_THROW(ParseRows(c, preamble + FormatRow(c, rows[0]) + FormatRow(c, rows[2]), "rows.csv", &valid),
-               ConfigError);
+  EXPECT_THROW(ParseRows(c, preamble + FormatRow(c, rows[0]) + FormatRow(c, rows[2]), "rows.csv", &valid), ConfigError);
   // an unknown outcome
   std::string line = FormatRow(c, rows[0]);
   line.replace(line.find("completed"), 9, "finished!");

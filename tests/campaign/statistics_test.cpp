@@ -101,7 +101,7 @@ TEST(StatisticsTest, PairedStatisticsOnConstructedCases) {
   // ties count one half; pairs with a missing value are left out
   s = SummarizePaired({1, 2, 3, NAN}, {1, 3, 2, 0}, o);
   EXPECT_EQ(s.n, 3);
-  EXPECT_DOUBLE_EQ(s.win_rate.value, 0.5);  // (0.5 + 1 + 0) / 3
+  EXPECT_DOUBLE_EQ(s.win_rate.value, 0.5);           // (0.5 + 1 + 0) / 3
   EXPECT_DOUBLE_EQ(s.median_difference.value, 0.0);  // median of {0, -1, 1}
 }
 
@@ -126,7 +126,7 @@ TEST(RateIntervalTest, ClopperPearsonOfNoFailureIn3000IsTheKnownBound) {
   // one-sided 95 %: 1 - 0.05^(1/n) exactly when k = 0
   EXPECT_NEAR(ClopperPearsonUpper(0, 3000, 0.95), 1.0 - std::pow(0.05, 1.0 / 3000.0), 1e-12);
   EXPECT_NEAR(ClopperPearsonUpper(0, 3000, 0.95), 0.000998079, 1e-9);  // 0.0998 %
-  EXPECT_NEAR(ClopperPearsonUpper(0, 300, 0.95), 0.0099363, 1e-6);    // "0 of 300 is at most 1.0 %"
+  EXPECT_NEAR(ClopperPearsonUpper(0, 300, 0.95), 0.0099363, 1e-6);     // "0 of 300 is at most 1.0 %"
   const Interval none = ClopperPearson(0, 300, 0.95);
   EXPECT_EQ(none.value, 0.0);
   EXPECT_EQ(none.lo, 0.0);

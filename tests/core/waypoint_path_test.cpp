@@ -121,8 +121,8 @@ TEST(WaypointPathTest, StraightPartsLieOnTheLinesBetweenWaypointsAndCurvatureNev
       traj.Evaluate(t, &r);
       const Eigen::Vector2d d = r.position.head<2>() - a;
       EXPECT_NEAR(e.x() * d.y() - e.y() * d.x(), 0.0, 1e-6) << "leg " << k << " t " << t;
-      EXPECT_NEAR(r.heading, std::atan2(e.y(), e.x()) + 2 * M_PI * std::round((r.heading - std::atan2(e.y(), e.x())) /
-                                                                               (2 * M_PI)),
+      EXPECT_NEAR(r.heading,
+                  std::atan2(e.y(), e.x()) + 2 * M_PI * std::round((r.heading - std::atan2(e.y(), e.x())) / (2 * M_PI)),
                   1e-9);
     }
   }

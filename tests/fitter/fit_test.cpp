@@ -395,8 +395,7 @@ TEST(FitTest, TheExtendedModelIsJudgedAdequateWhereThePaperModelIsNot) {
   opt.model = FitOptions::Model::kExtended;
   const FitResult ext = FitVehicle({log}, ScaledStart(truth, 1.2), opt);
   ASSERT_TRUE(ext.converged) << ext.solver_brief;
-  EXPECT_TRUE(ext.model.adequate) << "worst " << ext.model.worst_spread_over_sigma << " in "
-                                  << ext.model.worst_channel;
+  EXPECT_TRUE(ext.model.adequate) << "worst " << ext.model.worst_spread_over_sigma << " in " << ext.model.worst_channel;
   for (int ch = 0; ch < kNumFitChannels; ++ch) {
     EXPECT_NEAR(ext.model.robust_over_sigma[ch], 1.0, 0.15) << kFitChannelNames[ch];
   }

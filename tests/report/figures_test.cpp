@@ -9,11 +9,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
 #include "app/cli_util.hpp"
-#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -127,7 +127,6 @@ TEST(PlotTest, BadInputsExitTwo) {
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_FALSE(fs::exists(out + "/figs"));
 }
-
 
 // a user's suite without published values (the shipped missions): every figure of every table, the
 // paired comparison over its scenarios, and tables that a second run rewrites byte for byte (the

@@ -273,7 +273,8 @@ TuneResult RunTune(const TuneJob& job, const TuneOptions& options) {
                     "Best so far (interrupted after " + std::to_string(out.search.evaluations) + " evaluations).");
     return out;
   }
-  std::vector<LabelledGains> scored = {{"tuned", std::shared_ptr<const Gains>(job.GainsWith(out.best_values)), "tuned"}};
+  std::vector<LabelledGains> scored = {
+      {"tuned", std::shared_ptr<const Gains>(job.GainsWith(out.best_values)), "tuned"}};
   for (const ReferenceGains& r : job.references) scored.push_back({r.label, r.gains, r.path});
   out.evaluations = EvaluateGains(job, objective, start_runs, scored, out.threads, backend);
   out.wall_time_s = options.elapsed_before_s + Elapsed(t0);

@@ -51,32 +51,32 @@ struct MetricsConfig {
 
 /// The metrics, one X(name, unit, decimals, paper, meaning) per line: `decimals` is the precision
 /// of tables, `paper` marks the five indices of the paper's Tables 1 and 2. All are lower-is-better.
-#define AUV_METRICS(X)                                                                                       \
-  X(e_l, "m", 4, true, "max |e| over the e_l window (the paper's straight-line window)")                     \
-  X(e_b, "m", 4, true, "max |e| over the e_b window (the paper's spiral window)")                            \
-  X(E_2, "m", 4, true, "RMS of |e| over the whole run")                                                      \
-  X(L2_tau1, "N", 2, true, "RMS of tau_1")                                                                   \
-  X(L2_tau23, "N m", 2, true, "RMS of sqrt(tau_2^2 + tau_3^2)")                                              \
-  X(max_error, "m", 3, false, "max |e| over the run")                                                        \
-  X(final_error, "m", 4, false, "|e| at the last sample")                                                    \
-  X(settling_time,                                                                                           \
-    "s",                                                                                                     \
-    1,                                                                                                       \
-    false,                                                                                                   \
-    "time of the last sample with |e| above metrics/settle_band (the first sample if none; null: still "     \
-    "outside at the end)")                                                                                   \
+#define AUV_METRICS(X)                                                                                            \
+  X(e_l, "m", 4, true, "max |e| over the e_l window (the paper's straight-line window)")                          \
+  X(e_b, "m", 4, true, "max |e| over the e_b window (the paper's spiral window)")                                 \
+  X(E_2, "m", 4, true, "RMS of |e| over the whole run")                                                           \
+  X(L2_tau1, "N", 2, true, "RMS of tau_1")                                                                        \
+  X(L2_tau23, "N m", 2, true, "RMS of sqrt(tau_2^2 + tau_3^2)")                                                   \
+  X(max_error, "m", 3, false, "max |e| over the run")                                                             \
+  X(final_error, "m", 4, false, "|e| at the last sample")                                                         \
+  X(settling_time,                                                                                                \
+    "s",                                                                                                          \
+    1,                                                                                                            \
+    false,                                                                                                        \
+    "time of the last sample with |e| above metrics/settle_band (the first sample if none; null: still "          \
+    "outside at the end)")                                                                                        \
   X(cross_track_rms, "m", 4, false, "RMS of the horizontal error across the path heading (track metrics window)") \
-  X(cross_track_max, "m", 4, false, "max |cross-track error| (track metrics window)")                        \
-  X(along_track_rms, "m", 4, false, "RMS of the horizontal error along the path heading (track metrics window)") \
-  X(along_track_max, "m", 4, false, "max |along-track error| (track metrics window)")                        \
-  X(depth_error_rms, "m", 4, false, "RMS of z - z_d (track metrics window)")                                 \
-  X(depth_error_max, "m", 4, false, "max |z - z_d| (track metrics window)")                                  \
-  X(time_outside_band, "-", 3, false, "fraction of the samples with |e| above metrics/settle_band")          \
-  X(L2_tau2, "N m", 2, false, "RMS of tau_2 (pitch moment effort)")                                          \
-  X(L2_tau3, "N m", 2, false, "RMS of tau_3 (yaw moment effort)")                                            \
-  X(energy, "kJ", 2, false, "propulsion energy proxy: integral of |tau_1 u| dt")                           \
-  X(sat_thrust, "-", 3, false, "fraction of the samples with the thrust command beyond its range")           \
-  X(sat_pitch_fin, "-", 3, false, "fraction of the samples with the stern planes at an angle or rate limit") \
+  X(cross_track_max, "m", 4, false, "max |cross-track error| (track metrics window)")                             \
+  X(along_track_rms, "m", 4, false, "RMS of the horizontal error along the path heading (track metrics window)")  \
+  X(along_track_max, "m", 4, false, "max |along-track error| (track metrics window)")                             \
+  X(depth_error_rms, "m", 4, false, "RMS of z - z_d (track metrics window)")                                      \
+  X(depth_error_max, "m", 4, false, "max |z - z_d| (track metrics window)")                                       \
+  X(time_outside_band, "-", 3, false, "fraction of the samples with |e| above metrics/settle_band")               \
+  X(L2_tau2, "N m", 2, false, "RMS of tau_2 (pitch moment effort)")                                               \
+  X(L2_tau3, "N m", 2, false, "RMS of tau_3 (yaw moment effort)")                                                 \
+  X(energy, "kJ", 2, false, "propulsion energy proxy: integral of |tau_1 u| dt")                                  \
+  X(sat_thrust, "-", 3, false, "fraction of the samples with the thrust command beyond its range")                \
+  X(sat_pitch_fin, "-", 3, false, "fraction of the samples with the stern planes at an angle or rate limit")      \
   X(sat_yaw_fin, "-", 3, false, "fraction of the samples with the rudders at an angle or rate limit")
 
 /// Metrics of one run (units in MetricTable()). A window with no sample gives NaN (reported as null).
@@ -136,11 +136,11 @@ void CheckTrackLegs(const MetricsConfig& config, const std::vector<Leg>& legs);
 
 /// One sample of a run: time, position error eta_1 - eta_1d, path heading, surge speed, applied input.
 struct MetricSample {
-  double t{0};                                       // s
-  Eigen::Vector3d error{Eigen::Vector3d::Zero()};   // m, NED
-  double heading{0};                                 // rad, psi_ref
-  double u{0};                                       // m/s
-  Eigen::Vector3d tau{Eigen::Vector3d::Zero()};     // N, N m, N m
+  double t{0};                                     // s
+  Eigen::Vector3d error{Eigen::Vector3d::Zero()};  // m, NED
+  double heading{0};                               // rad, psi_ref
+  double u{0};                                     // m/s
+  Eigen::Vector3d tau{Eigen::Vector3d::Zero()};    // N, N m, N m
 };
 
 /// Streaming accumulator; Add() is allocation-free and called once per control step.

@@ -98,7 +98,8 @@ class Rng {
 #if defined(__GNUC__)
   __attribute__((noinline, cold))
 #endif
-  double NormalOutsideTheRectangles(int i, std::int32_t hz) {
+  double
+  NormalOutsideTheRectangles(int i, std::int32_t hz) {
     const internal::NormalZiggurat& z = internal::kNormalZiggurat;
     for (;;) {
       const double x = hz * z.w[i];

@@ -87,7 +87,10 @@ struct ScenarioFile {
              "Trajectory (`trajectory`)",
              "the reference (default: the paper's; waypoints or a survey replace its segments)");
     v.Object("initial_state", &initial_state, "Initial state (`initial_state`)", "the state at t = 0");
-    v.Object("sim", &sim, "Run settings (`sim`)", "duration, control period, integrator, divergence bounds",
+    v.Object("sim",
+             &sim,
+             "Run settings (`sim`)",
+             "duration, control period, integrator, divergence bounds",
              Presence::kRequired);
     v.Object("metrics", &metrics, "Metric windows (`metrics`)", "windows of the metrics (inside the run)");
     v.Object("actuators",

@@ -85,10 +85,10 @@ struct SimOptions {
 
 struct RolloutResult {
   Outcome outcome{Outcome::kCompleted};
-  std::string message;  // human-readable reason for a divergence
-  double t_end{0};      // s, time of the last sample
-  long steps{0};        // control steps taken
-  Metrics metrics;      // over the samples taken (also after a divergence)
+  std::string message;           // human-readable reason for a divergence
+  double t_end{0};               // s, time of the last sample
+  long steps{0};                 // control steps taken
+  Metrics metrics;               // over the samples taken (also after a divergence)
   std::vector<LegMetrics> legs;  // the track metrics of each leg of the trajectory
   bool diverged() const { return outcome != Outcome::kCompleted; }
 };

@@ -55,7 +55,11 @@ struct ImprovementFile {
     v.Text("controller", &controller, "a controller label of this suite", Presence::kRequired);
     v.Text("baseline", &baseline, "a controller label of this suite", Presence::kRequired);
     v.Text("metric", &metric, "one of the paper's five metrics", Presence::kRequired);
-    v.Field("paper_percent", &paper_percent, AnyFinite(), "%", "the improvement as printed in the paper",
+    v.Field("paper_percent",
+            &paper_percent,
+            AnyFinite(),
+            "%",
+            "the improvement as printed in the paper",
             Presence::kRequired);
   }
 };

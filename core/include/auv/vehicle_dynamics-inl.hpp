@@ -22,7 +22,8 @@ namespace internal {
 // The dynamics rows of the extended model (kept out of line, so that the paper model's path
 // stays small enough to be inlined into the integrator's stages)
 template <typename T>
-AUV_INLINE_ROWS void CalcExtendedDynamicsRows(const DynamicsCoefficients<T>& p, const T* x, const T& ct, const T& st, T* xdot) {
+AUV_INLINE_ROWS void CalcExtendedDynamicsRows(
+    const DynamicsCoefficients<T>& p, const T* x, const T& ct, const T& st, T* xdot) {
   using std::abs;
   const T& u = x[5];
   const T& v = x[6];

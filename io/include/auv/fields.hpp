@@ -187,7 +187,8 @@ class FieldVisitor {
                     bool all_required = false) {
     std::function<void()> validate;  // S::Validate(), when S has one: a reader runs it where the object was read
     if constexpr (HasValidate<S>::value) validate = [s] { s->Validate(); };
-    NestedOrFile({name, "-", doc, p}, title, what, [s](FieldVisitor& v) { s->VisitFields(v); }, all_required, validate);
+    NestedOrFile(
+        {name, "-", doc, p}, title, what, [s](FieldVisitor& v) { s->VisitFields(v); }, all_required, validate);
   }
   /// A list of nested objects; `max_size` elements at most (0: no limit). A reader refuses a longer
   /// list before it converts any element, so a file with a million of them is refused at once.

@@ -10,10 +10,10 @@
 
 #include "auv/campaign/statistics.hpp"
 #include "auv/controller_registry.hpp"
-#include "auv/gains.hpp"
-#include "auv/metrics.hpp"
 #include "auv/eval/evaluate.hpp"
 #include "auv/eval/scenario_set.hpp"
+#include "auv/gains.hpp"
+#include "auv/metrics.hpp"
 
 namespace auv::campaign {
 

@@ -15,7 +15,7 @@ namespace auv::campaign {
 struct EntrySummary {
   std::string label;
   long runs{0}, completed{0};
-  Interval divergence_rate;  // exact (Clopper-Pearson) interval at the campaign's confidence
+  Interval divergence_rate;            // exact (Clopper-Pearson) interval at the campaign's confidence
   std::vector<MetricSummary> metrics;  // parallel to Campaign::metrics
 };
 

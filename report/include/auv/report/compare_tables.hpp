@@ -5,9 +5,9 @@
 
 #include <string>
 
+#include "auv/eval/suite_run.hpp"
 #include "auv/io/json.hpp"
 #include "auv/suite.hpp"
-#include "auv/eval/suite_run.hpp"
 
 namespace auv::report {
 

@@ -7,18 +7,18 @@
 #include <string>
 #include <vector>
 
-#include "auv/io/json.hpp"
 #include "auv/eval/suite_run.hpp"
+#include "auv/io/json.hpp"
 
 namespace auv::report {
 
 /// One metric of one pair (a, b) over the scenarios where both ran and both values exist.
 struct PairedMetric {
   std::string metric;
-  int scenarios{0};                // pairs counted
-  int a_better{0}, b_better{0};    // a < b, b < a (every metric is lower-is-better)
-  int ties{0};                     // a == b
-  double median_difference{0};     // median of a - b (NaN when no pair)
+  int scenarios{0};              // pairs counted
+  int a_better{0}, b_better{0};  // a < b, b < a (every metric is lower-is-better)
+  int ties{0};                   // a == b
+  double median_difference{0};   // median of a - b (NaN when no pair)
 };
 
 struct PairedComparison {

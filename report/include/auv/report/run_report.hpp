@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "auv/io/json.hpp"
 #include "auv/eval/suite_run.hpp"
+#include "auv/io/json.hpp"
 
 namespace auv::report {
 

@@ -43,10 +43,7 @@ std::vector<ScenarioRun> RunGains(const TuneJob& job,
 class TuneObjective {
  public:
   /// `start_runs`: the training runs at the starting gains (normalizers, relative constraints).
-  TuneObjective(const TuneJob& job,
-                int threads,
-                std::vector<ScenarioRun> start_runs,
-                eval::Backend* backend = nullptr);
+  TuneObjective(const TuneJob& job, int threads, std::vector<ScenarioRun> start_runs, eval::Backend* backend = nullptr);
   /// Runs the training set at the gains of `unit_x`; the runs are kept until the next call.
   /// Returns the value the search sees (SearchValue).
   PointValue operator()(const std::vector<double>& unit_x) const;

@@ -18,10 +18,10 @@
 #include <vector>
 
 #include "auv/controller_registry.hpp"
+#include "auv/eval/scenario_set.hpp"
 #include "auv/gains.hpp"
 #include "auv/io/field_io.hpp"
 #include "auv/scenario.hpp"
-#include "auv/eval/scenario_set.hpp"
 #include "auv/tuner/optimizer.hpp"
 
 namespace auv::tuner {
