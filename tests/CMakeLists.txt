@@ -100,4 +100,22 @@ if(AUVTUNE_BUILD_APP)
     target_compile_definitions(report_tests PRIVATE AUV_BENCH_EXE="$<TARGET_FILE:auv_bench>")
     add_dependencies(report_tests auv_bench)
   endif()
+
+  # what is left of the Python around the tool: the held-out scorer wraps `auvtune evaluate --job`
+  # (its temporary files go to TMPDIR and are removed); the table must list the start and the file
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME Scripts.HeldOutGainsScoresAGainsFileAndTheStartOnAJobsSets
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/held-out-gains.py
+                     ${PROJECT_SOURCE_DIR}/tests/data/tune/job.json ${PROJECT_SOURCE_DIR}/configs/gains/gappc.paper.json
+                     --auvtune $<TARGET_FILE:auvtune>)
+    set_tests_properties(Scripts.HeldOutGainsScoresAGainsFileAndTheStartOnAJobsSets PROPERTIES
+                         PASS_REGULAR_EXPRESSION "[|] start [(]the job's gains[)] [|][^\n]*\n[|] [^|]*gappc[.]paper[.]json [|] [0-9]")
+    # the job tunes GAPPC: DCARC gains are refused by evaluate, so the script must fail
+    add_test(NAME Scripts.HeldOutGainsFailsOnGainsOfAnotherController
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/held-out-gains.py
+                     ${PROJECT_SOURCE_DIR}/tests/data/tune/job.json ${PROJECT_SOURCE_DIR}/configs/gains/dcarc.paper.json
+                     --auvtune $<TARGET_FILE:auvtune>)
+    set_tests_properties(Scripts.HeldOutGainsFailsOnGainsOfAnotherController PROPERTIES WILL_FAIL TRUE)
+  endif()
 endif()

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "auv/smootherstep.hpp"
+#include "smootherstep.hpp"
 
 namespace auv {
 namespace {

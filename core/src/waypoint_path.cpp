@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "auv/smootherstep.hpp"
 #include "auv/trajectory.hpp"
+#include "smootherstep.hpp"
 
 namespace auv {
 namespace {

@@ -1,5 +1,6 @@
 #pragma once
 /// @file smootherstep.hpp
+/// (internal to the core: the blends of trajectory.cpp and waypoint_path.cpp; not installed)
 /// The smootherstep S(x) = 6x^5 - 15x^4 + 10x^3 on [0, 1], which moves a value from 0 to 1 with zero
 /// first and second derivatives at both ends: every blend of a rate (curvature, vertical rate, grade,
 /// speed) through S keeps the reference C^2 and its jerk bounded.
