@@ -55,7 +55,8 @@ Json SearchJson(const TuneJob& job, const TuneResult& r) {
   return s;
 }
 
-Json ObjectiveJson(const TuneJob& job, const TuneResult& r) {
+// the job's objective with the normalizers its start gains gave
+Json ObjectiveJson(const TuneJob& job, const std::vector<double>& normalizers) {
   Json obj = Json::Object();
   obj["aggregate"] = Json(AggregateName(job.objective.aggregate));
   if (job.objective.aggregate == Aggregate::kCvar) obj["cvar_alpha"] = Json(job.objective.cvar_alpha);
@@ -64,9 +65,18 @@ Json ObjectiveJson(const TuneJob& job, const TuneResult& r) {
   std::size_t k = 0;
   for (const auto& [metric, weight] : job.objective.terms) {
     obj["terms"].Push(
-        Json::Object({{"metric", Json(metric)}, {"weight", Json(weight)}, {"normalizer", Json(r.normalizers[k++])}}));
+        Json::Object({{"metric", Json(metric)}, {"weight", Json(weight)}, {"normalizer", Json(normalizers[k++])}}));
   }
   return obj;
+}
+
+// the job as reports name it
+Json JobJson(const TuneJob& job) {
+  return Json::Object({{"name", Json(job.name)},
+                       {"source", Json(job.source)},
+                       {"description", Json(job.description)},
+                       {"controller", Json(job.controller->name)},
+                       {"start_gains", Json(job.gains_path.empty() ? "defaults" : job.gains_path)}});
 }
 
 // how each constraint was handled, and whether the result meets it
@@ -153,14 +163,10 @@ Json ConvergenceJson(const TuneJob& job, const TuneResult& r) {
 Json TuneReportJson(const TuneJob& job, const TuneResult& r) {
   Json j = Json::Object();
   StampReport("tune", job.text, r.wall_time_s, &j);
-  j["job"] = Json::Object({{"name", Json(job.name)},
-                           {"source", Json(job.source)},
-                           {"description", Json(job.description)},
-                           {"controller", Json(job.controller->name)},
-                           {"start_gains", Json(job.gains_path.empty() ? "defaults" : job.gains_path)}});
+  j["job"] = JobJson(job);
   j["controller"] = Json(job.controller->name);
   j["search"] = SearchJson(job, r);
-  j["objective"] = ObjectiveJson(job, r);
+  j["objective"] = ObjectiveJson(job, r.normalizers);
   j["constraints"] = ConstraintsJson(job, r);
   j["parameters"] = ParametersJson(job, r);
   Json best = Json::Object();
@@ -285,23 +291,9 @@ Json EvaluateReportJson(const TuneJob& job,
   for (const GainsEvaluation& e : evaluations) resolved += e.label + GainsJson(*job.controller, *e.gains).Dump();
   Json j = Json::Object();
   StampReport("evaluate", resolved, wall_time_s, &j);
-  j["job"] = Json::Object({{"name", Json(job.name)},
-                           {"source", Json(job.source)},
-                           {"description", Json(job.description)},
-                           {"controller", Json(job.controller->name)},
-                           {"start_gains", Json(job.gains_path.empty() ? "defaults" : job.gains_path)}});
+  j["job"] = JobJson(job);
   j["controller"] = Json(job.controller->name);
-  Json obj = Json::Object();
-  obj["aggregate"] = Json(AggregateName(job.objective.aggregate));
-  if (job.objective.aggregate == Aggregate::kCvar) obj["cvar_alpha"] = Json(job.objective.cvar_alpha);
-  obj["divergence_penalty"] = Json(job.objective.divergence_penalty);
-  obj["terms"] = Json::Array();
-  std::size_t k = 0;
-  for (const auto& [metric, weight] : job.objective.terms) {
-    obj["terms"].Push(
-        Json::Object({{"metric", Json(metric)}, {"weight", Json(weight)}, {"normalizer", Json(normalizers[k++])}}));
-  }
-  j["objective"] = obj;
+  j["objective"] = ObjectiveJson(job, normalizers);
   Json cons = Json::Array();
   for (const ConstraintSpec& c : job.constraints) {
     cons.Push(Json::Object({{"metric", Json(c.metric)},
