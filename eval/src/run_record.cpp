@@ -1,19 +1,9 @@
 #include "auv/eval/run_record.hpp"
 
 namespace auv::eval {
-namespace {
-
-// a count through a double (the field tables have no long; exact below 2^53)
-void Count(FieldVisitor& v, const char* name, long* n, const char* doc) {
-  double x = static_cast<double>(*n);
-  v.Field(name, &x, NonNegative(), "-", doc);
-  *n = static_cast<long>(x);
-}
-
-}  // namespace
 
 void RunRecord::VisitFields(FieldVisitor& v) {
-  Count(v, "run", &run, "run index (scenario x entries + entry)");
+  v.Field("run", &run, NonNegative(), "-", "run index (scenario x entries + entry)");
   v.Field("entry", &entry, AtLeast(0), "-", "entry of the evaluation");
   v.Field("scenario_index", &scenario_index, AtLeast(0), "-", "scenario of the set");
   v.Text("scenario", &scenario, "the scenario's name");
@@ -22,9 +12,9 @@ void RunRecord::VisitFields(FieldVisitor& v) {
   v.Choice("outcome", &outcome, kOutcomeNames, "how the run ended");
   v.Text("message", &message, "why it diverged");
   v.Field("t_end", &t_end, AnyFinite(), "s", "time of the last sample");
-  Count(v, "steps", &steps, "control steps taken");
+  v.Field("steps", &steps, NonNegative(), "-", "control steps taken");
   for (const MetricInfo& m : MetricTable()) v.Field(m.name, &(metrics.*m.member), OrUnset(AnyFinite()), m.unit, m.doc);
-  Count(v, "samples", &metrics.samples, "samples of the metrics");
+  v.Field("samples", &metrics.samples, NonNegative(), "-", "samples of the metrics");
   v.Objects("legs", &legs, "Leg metrics", "the track metrics of each leg");
   v.Field("wall_time_s", &wall_time_s, NonNegative(), "s", "wall-clock time of the simulation");
 }

@@ -95,14 +95,12 @@ struct LegMetrics {
   double cross_track_rms{0}, cross_track_max{0}, along_track_rms{0}, along_track_max{0};
   double depth_error_rms{0}, depth_error_max{0};
 
-  /// The fields (for the binary form of run records; `samples` passes through a double).
+  /// The fields (for the binary form of run records).
   void VisitFields(FieldVisitor& v) {
     v.Text("name", &name, "the leg");
     v.Field("t0", &t0, OrUnset(AnyFinite()), "s", "start of the leg");
     v.Field("t1", &t1, OrUnset(AnyFinite()), "s", "end of the leg");
-    double n = static_cast<double>(samples);
-    v.Field("samples", &n, NonNegative(), "-", "samples in the leg");
-    samples = static_cast<long>(n);
+    v.Field("samples", &samples, NonNegative(), "-", "samples in the leg");
     v.Field("cross_track_rms", &cross_track_rms, OrUnset(AnyFinite()), "m", "RMS cross-track error");
     v.Field("cross_track_max", &cross_track_max, OrUnset(AnyFinite()), "m", "max |cross-track error|");
     v.Field("along_track_rms", &along_track_rms, OrUnset(AnyFinite()), "m", "RMS along-track error");

@@ -120,6 +120,13 @@ class FieldVisitor {
   void Field(const char* name, int* x, Rule r, const char* unit, const char* doc, Presence p = Presence::kOptional) {
     Integer({name, unit, doc, p}, x, r);
   }
+  /// A count: it passes through a double field (exact below 2^53), for tables that carry run
+  /// records (their binary form keeps its 8 bytes).
+  void Field(const char* name, long* x, Rule r, const char* unit, const char* doc, Presence p = Presence::kOptional) {
+    double d = static_cast<double>(*x);
+    Number({name, unit, doc, p}, &d, r);
+    *x = static_cast<long>(d);
+  }
   template <int N>
   void Field(const char* name,
              Eigen::Matrix<double, N, 1>* x,

@@ -23,7 +23,7 @@ struct RunRecord : RolloutResult {
 
   /// Completed, and with valid gains.
   bool completed() const { return outcome == Outcome::kCompleted && !invalid_gains; }
-  /// The fields, for the binary form (every field; counts pass through doubles, exact below 2^53).
+  /// The fields, for the binary form (every field).
   void VisitFields(FieldVisitor& v);
 };
 
